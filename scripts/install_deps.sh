@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Install the Debian bookworm packages the standalone Cycles build and the Python side need.
+# Idempotent: dpkg-query first, apt-get only for what is missing. Needs root (as CI is).
+set -euo pipefail
+pkgs=(cmake ninja-build ccache g++ pkg-config xz-utils patch
+      libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libtbb-dev libpugixml-dev
+      libjpeg-dev libpng-dev libtiff-dev zlib1g-dev libzstd-dev libepoxy-dev python3-dev
+      libboost-dev libboost-filesystem-dev libboost-regex-dev libboost-thread-dev
+      libboost-date-time-dev libboost-locale-dev libboost-system-dev)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install_deps: installing ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install_deps: missing Debian packages (${missing[*]}); run as root or install them" >&2
+    exit 1
+  fi
+  apt-get update -q
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
