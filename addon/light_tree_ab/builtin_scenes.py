@@ -1,0 +1,172 @@
+"""Cycles XML scenes written by the project, for the demo and the build's tests.
+
+Each scene is a function of the resolution that fills a `CyclesXML` document. They share one
+room (floor, back wall, three blocks) and differ in their lights, so that each variant can be
+shown to change the scenes with the lights it affects and to leave the others bit-identical.
+Lights are invisible to the camera, as Blender's are (Cycles XML lights are visible by default).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Callable
+
+from .export.xml_writer import CyclesXML, camera_look_at, light_tfm, translate, matmul, scale
+
+# The light kinds each scene contains (matches `variants.Socket.affects`).
+SceneBuilder = Callable[[CyclesXML], None]
+
+
+def _emission_shader(doc: CyclesXML, name: str, color=(1.0, 1.0, 1.0), strength=1.0) -> None:
+    doc.shader(name, [("emission", "e", {"color": color, "strength": strength})],
+               [("e emission", "output surface")])
+
+
+def _room(doc: CyclesXML, width: int, height: int) -> None:
+    doc.element("integrator", max_bounce=2, max_diffuse_bounce=2, max_glossy_bounce=2,
+                max_transmission_bounce=2, max_volume_bounce=0, transparent_max_bounce=2,
+                use_adaptive_sampling=False, filter_glossy=0.0)
+    doc.element("film", filter_width=1.5)
+    with doc.transform(camera_look_at((0.0, -7.0, 3.2), (0.0, 0.0, 0.8))):
+        doc.element("camera", type="perspective", fov=math.radians(50.0), width=width,
+                    height=height, nearclip=0.1, farclip=100.0)
+    doc.shader("floor", [("diffuse_bsdf", "d", {"color": (0.6, 0.6, 0.6)})],
+               [("d bsdf", "output surface")])
+    doc.shader("wall", [("diffuse_bsdf", "d", {"color": (0.7, 0.55, 0.4)})],
+               [("d bsdf", "output surface")])
+    doc.shader("glossy", [("glossy_bsdf", "g", {"color": (0.8, 0.8, 0.8), "roughness": 0.25})],
+               [("g bsdf", "output surface")])
+    with doc.state(shader="floor", interpolation="flat"):
+        doc.mesh([(-6, -6, 0), (6, -6, 0), (6, 6, 0), (-6, 6, 0)], [(0, 1, 2, 3)])
+    with doc.state(shader="wall", interpolation="flat"):
+        doc.mesh([(-6, 3, 0), (6, 3, 0), (6, 3, 5), (-6, 3, 5)], [(0, 1, 2, 3)])
+    for (x, y, sx, sy, sz, shader) in ((-2.2, 0.5, 0.7, 0.7, 1.4, "wall"),
+                                       (0.0, 1.0, 0.9, 0.9, 0.9, "glossy"),
+                                       (2.2, 0.2, 0.6, 0.6, 2.0, "floor")):
+        with doc.transform(matmul(translate(x, y, sz), scale(sx, sy, sz))):
+            with doc.state(shader=shader, interpolation="flat"):
+                _box(doc)
+
+
+def _box(doc: CyclesXML) -> None:
+    """A unit-half-size box (outward-facing quads)."""
+    P = [(-1, -1, -1), (1, -1, -1), (1, 1, -1), (-1, 1, -1),
+         (-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1)]
+    faces = [(0, 3, 2, 1), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)]
+    doc.mesh(P, faces)
+
+
+def _lamp(doc: CyclesXML, light_type: str, tfm, strength, **attrs) -> None:
+    with doc.state(shader="lamp"):
+        doc.light(light_type, tfm, strength=strength, use_camera=False, use_mis=True, **attrs)
+
+
+def _sky_world(doc: CyclesXML, strength: float = 0.6) -> None:
+    """An analytic sky: bright toward the horizon and the sun, a dark lower half — far from
+    constant in θ, so the sin θ weight of the background average matters."""
+    # The explicit Generated coordinates matter: an unlinked sky texture does not count as
+    # spatially varying, and Cycles then disables the world's importance map and tree light.
+    doc.background([("texture_coordinate", "coord", {}),
+                    ("sky_texture", "sky", {"sky_type": "hosek_wilkie",
+                                            "sun_direction": (0.4, -0.3, 0.25),
+                                            "turbidity": 3.0}),
+                    ("background", "bg", {"strength": strength})],
+                   [("coord generated", "sky vector"), ("sky color", "bg color"),
+                    ("bg background", "output surface")])
+    with doc.state(shader="default_background"):
+        doc.light("background", [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], use_mis=True,
+                  map_resolution=256)
+
+
+def _black_world(doc: CyclesXML) -> None:
+    doc.background([("background", "bg", {"color": (0.0, 0.0, 0.0), "strength": 0.0})],
+                   [("bg background", "output surface")])
+
+
+def _mesh_light(doc: CyclesXML, center, size, strength) -> None:
+    """An emissive quad facing down, plus a small emissive box: two triangle sizes."""
+    _emission_shader(doc, "glow", (1.0, 0.8, 0.5), strength)
+    cx, cy, cz = center
+    with doc.state(shader="glow", interpolation="flat"):
+        doc.mesh([(cx - size, cy - size, cz), (cx - size, cy + size, cz),
+                  (cx + size, cy + size, cz), (cx + size, cy - size, cz)], [(0, 1, 2, 3)])
+    with doc.transform(matmul(translate(-0.9, -1.5, 0.15), scale(0.15, 0.15, 0.15))):
+        with doc.state(shader="glow", interpolation="flat"):
+            _box(doc)
+
+
+def figure1(doc: CyclesXML, width: int, height: int) -> None:
+    """Every light kind together, like the design note's Figure 1."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "point", light_tfm((-2.5, -1.5, 2.5)), (40.0, 30.0, 20.0), size=0.1)
+    _lamp(doc, "spot", light_tfm((2.5, -2.0, 4.0), (-0.3, 0.6, -1.0)), (200.0, 200.0, 260.0),
+          size=0.05, spot_angle=math.radians(40.0), spot_smooth=0.3)
+    _lamp(doc, "area", light_tfm((0.0, -1.0, 4.2), (0.0, 0.0, -1.0)), (60.0, 60.0, 60.0),
+          size=1.0, sizeu=1.2, sizev=0.6)
+    _lamp(doc, "distant", light_tfm((0, 0, 0), (0.5, 0.8, -0.6)), (1.5, 1.4, 1.2),
+          angle=math.radians(3.0))
+    _mesh_light(doc, (1.2, -0.5, 3.0), 0.25, 6.0)
+    _sky_world(doc)
+
+
+def point_spot(doc: CyclesXML, width: int, height: int) -> None:
+    """Point and spot lights only, black world."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "point", light_tfm((-2.5, -1.5, 2.5)), (60.0, 40.0, 30.0), size=0.2)
+    _lamp(doc, "point", light_tfm((1.5, -2.5, 1.0)), (10.0, 10.0, 20.0), size=0.0)
+    _lamp(doc, "spot", light_tfm((2.5, -2.0, 4.0), (-0.3, 0.6, -1.0)), (300.0, 300.0, 300.0),
+          size=0.1, spot_angle=math.radians(30.0), spot_smooth=0.5)
+    _black_world(doc)
+
+
+def area_mesh(doc: CyclesXML, width: int, height: int) -> None:
+    """An area light and an emissive mesh, black world."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "area", light_tfm((-1.0, -1.0, 4.0), (0.2, 0.0, -1.0)), (80.0, 70.0, 60.0),
+          size=1.0, sizeu=1.0, sizev=1.0, ellipse=True)
+    _mesh_light(doc, (1.5, -0.5, 3.0), 0.3, 5.0)
+    _black_world(doc)
+
+
+def sun_sky(doc: CyclesXML, width: int, height: int) -> None:
+    """A sun, a weak point light and the sky world: the background toggle's scene."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "distant", light_tfm((0, 0, 0), (0.5, 0.8, -0.6)), (2.0, 1.9, 1.7),
+          angle=math.radians(2.0))
+    _lamp(doc, "point", light_tfm((-2.0, -2.0, 1.5)), (15.0, 15.0, 15.0), size=0.1)
+    _sky_world(doc, strength=0.8)
+
+
+def sun_only(doc: CyclesXML, width: int, height: int) -> None:
+    """Two suns, black world: no light whose energy any variant changes."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "distant", light_tfm((0, 0, 0), (0.5, 0.8, -0.6)), (2.0, 1.9, 1.7),
+          angle=math.radians(2.0))
+    _lamp(doc, "distant", light_tfm((0, 0, 0), (-0.6, 0.3, -0.5)), (0.5, 0.6, 0.9),
+          angle=math.radians(10.0))
+    _black_world(doc)
+
+
+# name -> (builder, light kinds present)
+SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] = {
+    "figure1": (figure1, frozenset({"point", "spot", "area", "sun", "mesh", "background"})),
+    "point_spot": (point_spot, frozenset({"point", "spot"})),
+    "area_mesh": (area_mesh, frozenset({"area", "mesh"})),
+    "sun_sky": (sun_sky, frozenset({"sun", "point", "background"})),
+    "sun_only": (sun_only, frozenset({"sun"})),
+}
+
+
+def write_scene(name: str, path: Path, width: int = 320, height: int = 240) -> Path:
+    if name not in SCENES:
+        raise ValueError(f"unknown built-in scene '{name}'; allowed: {', '.join(SCENES)}")
+    doc = CyclesXML()
+    SCENES[name][0](doc, width, height)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    doc.write(path)
+    return path

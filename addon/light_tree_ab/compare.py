@@ -1,0 +1,75 @@
+"""Image metrics of a render against a reference (design: relMSE, RMSE, bit-identity).
+
+relMSE = mean((x − r)² / (r² + 0.01)) over pixels and RGB channels, the relative error the
+project reports everywhere; RMSE = sqrt(mean((x − r)²)). Images are read with OpenImageIO.
+"""
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+RELMSE_EPSILON = 0.01
+
+
+def read_rgb(path: os.PathLike | str) -> np.ndarray:
+    """An EXR (or any OIIO-readable image) as float32 H×W×3."""
+    import OpenImageIO as oiio
+    inp = oiio.ImageInput.open(str(path))
+    if inp is None:
+        raise OSError(f"cannot read image {path}: {oiio.geterror()}")
+    try:
+        pixels = inp.read_image(oiio.FLOAT)
+    finally:
+        inp.close()
+    if pixels is None or pixels.ndim != 3 or pixels.shape[2] < 3:
+        raise OSError(f"{path} is not an RGB image")
+    return np.ascontiguousarray(pixels[:, :, :3], dtype=np.float32)
+
+
+def relmse(x: np.ndarray, ref: np.ndarray) -> float:
+    _check_shapes(x, ref)
+    x64, r64 = x.astype(np.float64), ref.astype(np.float64)
+    return float(np.mean((x64 - r64) ** 2 / (r64 ** 2 + RELMSE_EPSILON)))
+
+
+def rmse(x: np.ndarray, ref: np.ndarray) -> float:
+    _check_shapes(x, ref)
+    return float(np.sqrt(np.mean((x.astype(np.float64) - ref.astype(np.float64)) ** 2)))
+
+
+def relative_error_map(x: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """Per-pixel relMSE (mean over channels): what the false-colour maps show."""
+    _check_shapes(x, ref)
+    x64, r64 = x.astype(np.float64), ref.astype(np.float64)
+    return np.mean((x64 - r64) ** 2 / (r64 ** 2 + RELMSE_EPSILON), axis=2)
+
+
+def bit_identical(a: np.ndarray, b: np.ndarray) -> bool:
+    return a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+def mean_ci(values: Sequence[float], z: float = 1.96) -> tuple[float, float]:
+    """Mean and the half-width of its normal-approximation 95 % confidence interval."""
+    n = len(values)
+    if n == 0:
+        return math.nan, math.nan
+    mean = float(np.mean(values))
+    if n == 1:
+        return mean, math.nan
+    return mean, z * float(np.std(values, ddof=1)) / math.sqrt(n)
+
+
+def to_srgb8(linear: np.ndarray, exposure: float = 0.0) -> np.ndarray:
+    """Display transform for pictures: exposure, clamp, sRGB OETF, 8 bit."""
+    v = np.clip(linear * (2.0 ** exposure), 0.0, 1.0)
+    srgb = np.where(v <= 0.0031308, 12.92 * v, 1.055 * np.power(v, 1 / 2.4) - 0.055)
+    return (srgb * 255.0 + 0.5).astype(np.uint8)
+
+
+def _check_shapes(x: np.ndarray, ref: np.ndarray) -> None:
+    if x.shape != ref.shape:
+        raise ValueError(f"image sizes differ: {x.shape} vs reference {ref.shape}")

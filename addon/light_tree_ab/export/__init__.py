@@ -1,0 +1,1 @@
+"""Exporters from scene descriptions to Cycles XML."""
