@@ -6,7 +6,10 @@ pkgs=(cmake ninja-build ccache g++ pkg-config xz-utils patch
       libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libtbb-dev libpugixml-dev
       libjpeg-dev libpng-dev libtiff-dev zlib1g-dev libzstd-dev libepoxy-dev python3-dev
       libboost-dev libboost-filesystem-dev libboost-regex-dev libboost-thread-dev
-      libboost-date-time-dev libboost-locale-dev libboost-system-dev)
+      libboost-date-time-dev libboost-locale-dev libboost-system-dev
+      # Python side: venv, and the X11/GL runtime libraries the bpy 4.3.0 wheel links to.
+      python3-venv libx11-6 libxrender1 libxxf86vm1 libxfixes3 libxi6 libxkbcommon0 libxext6
+      libgl1 libsm6 libice6 libgomp1)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

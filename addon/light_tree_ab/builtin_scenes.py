@@ -110,12 +110,24 @@ def figure1(doc: CyclesXML, width: int, height: int) -> None:
     _sky_world(doc)
 
 
-def point_spot(doc: CyclesXML, width: int, height: int) -> None:
-    """Point and spot lights only, black world."""
+def lamps(doc: CyclesXML, width: int, height: int) -> None:
+    """Point, spot and sun lights, black world."""
     _room(doc, width, height)
     _emission_shader(doc, "lamp")
     _lamp(doc, "point", light_tfm((-2.5, -1.5, 2.5)), (60.0, 40.0, 30.0), size=0.2)
     _lamp(doc, "point", light_tfm((1.5, -2.5, 1.0)), (10.0, 10.0, 20.0), size=0.0)
+    _lamp(doc, "spot", light_tfm((2.5, -2.0, 4.0), (-0.3, 0.6, -1.0)), (300.0, 300.0, 300.0),
+          size=0.1, spot_angle=math.radians(30.0), spot_smooth=0.5)
+    _lamp(doc, "distant", light_tfm((0, 0, 0), (-0.6, 0.3, -0.5)), (0.3, 0.3, 0.4),
+          angle=math.radians(5.0))
+    _black_world(doc)
+
+
+def point_spot(doc: CyclesXML, width: int, height: int) -> None:
+    """Point and spot lights only, black world: one energy class for every variant."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "point", light_tfm((-2.5, -1.5, 2.5)), (60.0, 40.0, 30.0), size=0.2)
     _lamp(doc, "spot", light_tfm((2.5, -2.0, 4.0), (-0.3, 0.6, -1.0)), (300.0, 300.0, 300.0),
           size=0.1, spot_angle=math.radians(30.0), spot_smooth=0.5)
     _black_world(doc)
@@ -155,6 +167,7 @@ def sun_only(doc: CyclesXML, width: int, height: int) -> None:
 # name -> (builder, light kinds present)
 SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] = {
     "figure1": (figure1, frozenset({"point", "spot", "area", "sun", "mesh", "background"})),
+    "lamps": (lamps, frozenset({"point", "spot", "sun"})),
     "point_spot": (point_spot, frozenset({"point", "spot"})),
     "area_mesh": (area_mesh, frozenset({"area", "mesh"})),
     "sun_sky": (sun_sky, frozenset({"sun", "point", "background"})),

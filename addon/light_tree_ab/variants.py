@@ -13,27 +13,54 @@ class Socket:
     name: str          # Integrator socket, as written in Cycles XML
     values: tuple[str, ...]
     default: str
-    # Light kinds whose tree energy this socket can change ("mesh" = emissive triangles);
-    # a scene with none of them renders bit-identically under every value.
-    affects: frozenset[str]
+    # Light kind -> the factor class its tree energy gets under the non-default values. Kinds
+    # in one class are rescaled alike; kinds not listed are never rescaled. A toggle can only
+    # change a render where it rescales some emitter relative to another (or relative to
+    # triangles of other sizes, for "mesh"): see `can_change()`.
+    classes: dict[str, str]
     doc: str
 
 
 SOCKETS: dict[str, Socket] = {
     s.name: s
     for s in (
+        # scaled → unscaled drops: 1/(4π) for point and spot, 1/π for area, the triangle area
+        # for mesh, π·L̄ for the background; the sun's E is S under both.
         Socket("light_tree_energy", ("unscaled", "scaled"), "scaled",
-               frozenset({"point", "spot", "area", "mesh", "background"}),
+               {"point": "1/4pi", "spot": "1/4pi", "area": "1/pi", "mesh": "area",
+                "background": "pi*L"},
                "Emitter energy in the light tree: raw strength (the design note's 'before') or "
                "strength times each kernel's eval_fac scaling (upstream)."),
         Socket("background_energy", ("mean", "sin_theta"), "sin_theta",
-               frozenset({"background"}),
+               {"background": "L"},
                "Average radiance of the world map: plain pixel mean or sin θ (solid-angle) "
                "weighted (upstream)."),
     )
 }
-# Sun energy is S under both light_tree_energy values (see the patch message), so "sun" is not
-# in its `affects`: a sun-only scene renders identically, and the tests prove it.
+ALL_KINDS = ("point", "spot", "area", "sun", "mesh", "background")
+
+
+def can_change(name: str, kinds: frozenset[str] | set[str]) -> bool:
+    """Whether socket `name` can change a render whose emitters are of `kinds` at all: it
+    rescales the tree energy of some emitter. Where it cannot, the render is bit-identical and
+    the A/B tools do not render it."""
+    return any(k in SOCKETS[name].classes for k in kinds)
+
+
+def changes_estimator(name: str, kinds: frozenset[str] | set[str]) -> bool:
+    """Whether socket `name` changes the selection probabilities of such a scene.
+
+    They are ratios of importances, so rescaling every emitter by one factor leaves them as
+    they were (the pixels then differ only by float rounding). They change where the scene has
+    an emitter the toggle rescales and another it rescales by a different factor or not at
+    all; emissive meshes count on their own, since dropping the area changes triangles of
+    different sizes relative to each other."""
+    classes = SOCKETS[name].classes
+    touched = {classes[k] for k in kinds if k in classes}
+    if not touched:
+        return False
+    untouched = any(k not in classes for k in kinds)
+    return len(touched) > 1 or untouched or ("mesh" in kinds and classes.get("mesh") == "area")
 
 
 def parse_assignments(text: str) -> dict[str, list[str]]:

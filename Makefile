@@ -1,0 +1,41 @@
+# Light Tree A/B. `make demo` runs the main job, `make test` runs every test; each sets up what
+# it needs (Debian packages, base source, both Cycles builds, the Python venv), idempotently.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+BUILD_DIR ?= $(CURDIR)/build
+
+.PHONY: all deps build venv test test-cpp test-py demo bench-overhead clean
+
+all: build venv
+
+deps:
+	scripts/install_deps.sh
+
+build:
+	BUILD_DIR=$(BUILD_DIR) scripts/build.sh
+
+# Python 3.11 (bpy 4.3.0 is a cp311 wheel); the stamp re-installs when requirements change.
+$(VENV)/.stamp: requirements.txt
+	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' || \
+	  { echo "make: bpy 4.3.0 needs Python 3.11; set PYTHON=python3.11" >&2; exit 1; }
+	@$(PYTHON) -c 'import ensurepip' 2>/dev/null || \
+	  apt-get install -y -q --no-install-recommends python3-venv
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install -q --upgrade pip
+	$(VENV)/bin/pip install -q -r requirements.txt
+	touch $@
+
+venv: $(VENV)/.stamp
+
+test: build venv
+	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) -m pytest -q tests
+
+demo: build venv
+	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/demo.py
+
+bench-overhead: build venv
+	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/bench_overhead.py
+
+clean:
+	rm -rf $(BUILD_DIR) results

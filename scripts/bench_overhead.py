@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""Benchmark (not a test): render time per sample of the patched build at its default variants
+against the unpatched control, on the demo scene, paired A B A B … in one run.
+
+Per-sample time is measured by differencing: t(S_hi) − t(S_lo) over S_hi − S_lo samples, whole
+process wall time, so scene loading, kernel set-up and the tree build cancel and both binaries
+are timed the same way (the unpatched one does not print its render time). Each pair is
+(patched, unpatched) in alternating order; the table gives the ratio's min / median / max.
+
+    python scripts/bench_overhead.py [--pairs 5] [--lo 8] [--hi 40] [--out results/bench_overhead]
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import statistics
+import sys
+import tempfile
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
+
+from light_tree_ab import builtin_scenes, runner  # noqa: E402
+from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
+
+
+def per_sample_time(binary: Path, scene: Path, lo: int, hi: int, tmp: Path) -> float:
+    times = {}
+    for samples in (lo, hi):
+        res = runner.render(runner.RenderJob(scene, tmp / f"{binary.parent.parent.name}.exr",
+                                             samples, seed=1, binary=binary))
+        times[samples] = res.wall_time
+    return (times[hi] - times[lo]) / (hi - lo)
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--pairs", type=int, default=5)
+    ap.add_argument("--lo", type=int, default=8)
+    ap.add_argument("--hi", type=int, default=40)
+    ap.add_argument("--scene", default="figure1", choices=sorted(builtin_scenes.SCENES))
+    ap.add_argument("--out", type=Path, default=runner.REPO_ROOT / "results" / "bench_overhead")
+    args = ap.parse_args(argv)
+    if not 0 < args.lo < args.hi or args.pairs < 1:
+        ap.error("need 0 < --lo < --hi and --pairs >= 1")
+    try:
+        patched = runner.check_binary(runner.default_binary("patched"))
+        unpatched = runner.check_binary(runner.default_binary("unpatched"))
+        args.out.mkdir(parents=True, exist_ok=True)
+        rows = []
+        with tempfile.TemporaryDirectory() as tmp_name:
+            tmp = Path(tmp_name)
+            scene = builtin_scenes.write_scene(args.scene, tmp / "scene.xml")
+            for i in range(args.pairs):
+                order = [("patched", patched), ("unpatched", unpatched)]
+                if i % 2:
+                    order.reverse()
+                t = {name: per_sample_time(b, scene, args.lo, args.hi, tmp) for name, b in order}
+                rows.append((i, t["patched"], t["unpatched"], t["patched"] / t["unpatched"]))
+                print(f"pair {i}: patched {t['patched'] * 1e3:.2f} ms/spp  unpatched "
+                      f"{t['unpatched'] * 1e3:.2f} ms/spp  ratio {rows[-1][3]:.4f}", flush=True)
+        ratios = [r[3] for r in rows]
+        stamp = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+        table = (f"Patched (default variants) / unpatched render time per sample, scene "
+                 f"{args.scene} 320x240, {args.pairs} pairs, {args.lo}->{args.hi} spp ({stamp})\n\n"
+                 "| ratio min | ratio median | ratio max |\n|---|---|---|\n"
+                 f"| {min(ratios):.4f} | {statistics.median(ratios):.4f} | {max(ratios):.4f} |\n")
+        print("\n" + table)
+        with open(args.out / "pairs.csv.tmp", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["pair", "patched_s_per_spp", "unpatched_s_per_spp", "ratio"])
+            w.writerows(rows)
+        (args.out / "pairs.csv.tmp").replace(args.out / "pairs.csv")
+        write_text_atomic(args.out / "summary.md", table)
+        return 0
+    except (runner.RenderError, OSError) as e:
+        print(f"bench_overhead: error: {e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

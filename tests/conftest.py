@@ -1,0 +1,40 @@
+"""Shared fixtures: the two builds (made by `make build`, which `make test` runs first)."""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "addon"))
+
+from light_tree_ab import builtin_scenes, compare, runner  # noqa: E402
+
+BUILD = Path(os.environ.get("LTAB_BUILD_DIR", REPO / "build"))
+
+
+@pytest.fixture(scope="session")
+def patched() -> Path:
+    return runner.check_binary(BUILD / "patched" / "bin" / "cycles")
+
+
+@pytest.fixture(scope="session")
+def unpatched() -> Path:
+    return runner.check_binary(BUILD / "unpatched" / "bin" / "cycles")
+
+
+@pytest.fixture(scope="session")
+def scene_dir(tmp_path_factory) -> Path:
+    """Every built-in scene, small (64×48), written once per session."""
+    folder = tmp_path_factory.mktemp("scenes")
+    for name in builtin_scenes.SCENES:
+        builtin_scenes.write_scene(name, folder / f"{name}.xml", 64, 48)
+    return folder
+
+
+def render(binary: Path, scene: Path, out: Path, variant: dict | None = None, samples: int = 2,
+           seed: int = 3):
+    runner.render(runner.RenderJob(scene, out, samples, seed, variant or {}, binary=binary))
+    return compare.read_rgb(out)
