@@ -7,7 +7,7 @@ process wall time, so scene loading, kernel set-up and the tree build cancel and
 are timed the same way (the unpatched one does not print its render time). Each pair is
 (patched, unpatched) in alternating order; the table gives the ratio's min / median / max.
 
-    python scripts/bench_overhead.py [--pairs 5] [--lo 8] [--hi 40] [--out results/bench_overhead]
+    python scripts/bench_overhead.py [--pairs 9] [--lo 4] [--hi 36] [--threads 1] [--out DIR]
 """
 from __future__ import annotations
 
@@ -26,20 +26,23 @@ from light_tree_ab import builtin_scenes, runner  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
 
-def per_sample_time(binary: Path, scene: Path, lo: int, hi: int, tmp: Path) -> float:
+def per_sample_time(binary: Path, scene: Path, lo: int, hi: int, tmp: Path,
+                    threads: int) -> float:
     times = {}
     for samples in (lo, hi):
         res = runner.render(runner.RenderJob(scene, tmp / f"{binary.parent.parent.name}.exr",
-                                             samples, seed=1, binary=binary))
+                                             samples, seed=1, binary=binary, threads=threads))
         times[samples] = res.wall_time
     return (times[hi] - times[lo]) / (hi - lo)
 
 
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--pairs", type=int, default=5)
-    ap.add_argument("--lo", type=int, default=8)
-    ap.add_argument("--hi", type=int, default=40)
+    ap.add_argument("--pairs", type=int, default=9)
+    ap.add_argument("--lo", type=int, default=4)
+    ap.add_argument("--hi", type=int, default=36)
+    ap.add_argument("--threads", type=int, default=1,
+                    help="render threads (1 leaves a core for the rest of the machine: less noise)")
     ap.add_argument("--scene", default="figure1", choices=sorted(builtin_scenes.SCENES))
     ap.add_argument("--out", type=Path, default=runner.REPO_ROOT / "results" / "bench_overhead")
     args = ap.parse_args(argv)
@@ -57,14 +60,16 @@ def main(argv: list[str]) -> int:
                 order = [("patched", patched), ("unpatched", unpatched)]
                 if i % 2:
                     order.reverse()
-                t = {name: per_sample_time(b, scene, args.lo, args.hi, tmp) for name, b in order}
+                t = {name: per_sample_time(b, scene, args.lo, args.hi, tmp, args.threads)
+                     for name, b in order}
                 rows.append((i, t["patched"], t["unpatched"], t["patched"] / t["unpatched"]))
                 print(f"pair {i}: patched {t['patched'] * 1e3:.2f} ms/spp  unpatched "
                       f"{t['unpatched'] * 1e3:.2f} ms/spp  ratio {rows[-1][3]:.4f}", flush=True)
         ratios = [r[3] for r in rows]
         stamp = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
         table = (f"Patched (default variants) / unpatched render time per sample, scene "
-                 f"{args.scene} 320x240, {args.pairs} pairs, {args.lo}->{args.hi} spp ({stamp})\n\n"
+                 f"{args.scene} 320x240, {args.pairs} pairs, {args.lo}->{args.hi} spp, "
+                 f"{args.threads} thread(s) ({stamp})\n\n"
                  "| ratio min | ratio median | ratio max |\n|---|---|---|\n"
                  f"| {min(ratios):.4f} | {statistics.median(ratios):.4f} | {max(ratios):.4f} |\n")
         print("\n" + table)
