@@ -43,11 +43,11 @@ def test_variant_changes_exactly_the_scenes_it_affects(name, value, scene, scene
     base = render(patched, xml, tmp_path / "default.exr")
     other = render(patched, xml, tmp_path / "variant.exr", {name: value})
     kinds = builtin_scenes.SCENES[scene][1]
-    if variants.changes_estimator(name, kinds):
+    if variants.changes_estimator(name, kinds, value):
         # A different estimator: well beyond float rounding somewhere in the image.
         rel = abs(base - other).max() / max(float(abs(base).max()), 1e-12)
         assert rel > 1e-3, f"{name}={value} barely changed {scene} ({sorted(kinds)}): {rel}"
-    elif not variants.can_change(name, kinds):
+    elif not variants.can_change(name, kinds, value):
         assert compare.bit_identical(base, other), (
             f"{name}={value} changed {scene} ({sorted(kinds)}), which it cannot affect")
     # else: every emitter rescaled alike, the same estimator up to float rounding.

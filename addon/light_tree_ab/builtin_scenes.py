@@ -164,6 +164,24 @@ def sun_only(doc: CyclesXML, width: int, height: int) -> None:
     _black_world(doc)
 
 
+def narrow_spread(doc: CyclesXML, width: int, height: int) -> None:
+    """Four area lights with spreads of 5–20° aimed at spots on the floor and the wall, a point
+    light and a sun: the scene where the tree's spread-blind area energy undersamples most."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    for (pos, target, spread, strength) in (((-3.0, -2.0, 4.0), (-2.5, -1.0, 0.0), 5.0, 40.0),
+                                            ((-1.0, -2.5, 4.5), (-0.5, -0.5, 0.0), 10.0, 60.0),
+                                            ((1.0, -3.0, 4.0), (1.5, 3.0, 1.5), 15.0, 80.0),
+                                            ((3.0, -1.5, 4.5), (2.5, -1.0, 0.0), 20.0, 100.0)):
+        direction = [t - p for t, p in zip(target, pos)]
+        _lamp(doc, "area", light_tfm(pos, direction), (strength, strength, strength), size=1.0,
+              sizeu=0.5, sizev=0.5, spread=math.radians(spread))
+    _lamp(doc, "point", light_tfm((0.0, -1.0, 2.0)), (30.0, 25.0, 20.0), size=0.1)
+    _lamp(doc, "distant", light_tfm((0, 0, 0), (-0.6, 0.3, -0.5)), (0.4, 0.4, 0.5),
+          angle=math.radians(5.0))
+    _black_world(doc)
+
+
 # name -> (builder, light kinds present)
 SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] = {
     "figure1": (figure1, frozenset({"point", "spot", "area", "sun", "mesh", "background"})),
@@ -172,6 +190,7 @@ SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] 
     "area_mesh": (area_mesh, frozenset({"area", "mesh"})),
     "sun_sky": (sun_sky, frozenset({"sun", "point", "background"})),
     "sun_only": (sun_only, frozenset({"sun"})),
+    "narrow_spread": (narrow_spread, frozenset({"area_spread", "point", "sun"})),
 }
 
 

@@ -13,54 +13,76 @@ class Socket:
     name: str          # Integrator socket, as written in Cycles XML
     values: tuple[str, ...]
     default: str
-    # Light kind -> the factor class its tree energy gets under the non-default values. Kinds
-    # in one class are rescaled alike; kinds not listed are never rescaled. A toggle can only
-    # change a render where it rescales some emitter relative to another (or relative to
-    # triangles of other sizes, for "mesh"): see `can_change()`.
-    classes: dict[str, str]
+    # For each non-default value: light kind -> the factor class its tree energy gets relative
+    # to the default. Kinds in one class are rescaled alike; kinds not listed are not rescaled.
+    # A toggle can only change a render where it rescales some emitter (`can_change()`), and
+    # only changes the estimator where it rescales one emitter relative to another
+    # (`changes_estimator()`).
+    classes: dict[str, dict[str, str]]
     doc: str
 
+
+# Light kinds, as the exporters report them. "area_spread": an area light with spread < 180°;
+# "unnormalized": any light with normalize off (its `exact` energy differs from `scaled`).
+ALL_KINDS = ("point", "spot", "area", "area_spread", "sun", "mesh", "background",
+             "unnormalized")
 
 SOCKETS: dict[str, Socket] = {
     s.name: s
     for s in (
-        # scaled → unscaled drops: 1/(4π) for point and spot, 1/π for area, the triangle area
-        # for mesh, π·L̄ for the background; the sun's E is S under both.
-        Socket("light_tree_energy", ("unscaled", "scaled"), "scaled",
-               {"point": "1/4pi", "spot": "1/4pi", "area": "1/pi", "mesh": "area",
-                "background": "pi*L"},
-               "Emitter energy in the light tree: raw strength (the design note's 'before') or "
-               "strength times each kernel's eval_fac scaling (upstream)."),
+        Socket("light_tree_energy", ("unscaled", "scaled", "exact"), "scaled",
+               {
+                   # scaled -> unscaled drops 1/(4π) for point and spot, 1/π for area, the
+                   # triangle area for mesh, π·L̄ for the background; the sun's E is S in both.
+                   "unscaled": {"point": "1/4pi", "spot": "1/4pi", "area": "1/pi",
+                                "area_spread": "1/pi", "mesh": "area", "background": "pi*L",
+                                "unnormalized": "unnormalized"},
+                   # scaled -> exact: the spread's peak (and the kernel falloff), the
+                   # background's shader estimate counted once, normalize-off terms.
+                   "exact": {"area_spread": "spread peak", "background": "shader once",
+                             "unnormalized": "unnormalized"},
+               },
+               "Emitter energy in the light tree: raw strength (the design note's 'before'), "
+               "strength times each kernel's eval_fac scaling (upstream), or the peak of each "
+               "kernel's full evaluation (spread, normalize off, background counted once)."),
         Socket("background_energy", ("mean", "sin_theta"), "sin_theta",
-               {"background": "L"},
+               {"mean": {"background": "L"}},
                "Average radiance of the world map: plain pixel mean or sin θ (solid-angle) "
                "weighted (upstream)."),
     )
 }
-ALL_KINDS = ("point", "spot", "area", "sun", "mesh", "background")
 
 
-def can_change(name: str, kinds: frozenset[str] | set[str]) -> bool:
-    """Whether socket `name` can change a render whose emitters are of `kinds` at all: it
-    rescales the tree energy of some emitter. Where it cannot, the render is bit-identical and
-    the A/B tools do not render it."""
-    return any(k in SOCKETS[name].classes for k in kinds)
+def _values(name: str, value: str | None) -> list[str]:
+    sock = SOCKETS[name]
+    return [value] if value is not None else [v for v in sock.values if v != sock.default]
 
 
-def changes_estimator(name: str, kinds: frozenset[str] | set[str]) -> bool:
+def can_change(name: str, kinds: frozenset[str] | set[str], value: str | None = None) -> bool:
+    """Whether socket `name` (set to `value`, or to any non-default value) can change a render
+    whose emitters are of `kinds` at all: it rescales the tree energy of some emitter. Where it
+    cannot, the render is bit-identical and the A/B tools do not render it."""
+    return any(k in SOCKETS[name].classes.get(v, {}) for v in _values(name, value) for k in kinds)
+
+
+def changes_estimator(name: str, kinds: frozenset[str] | set[str],
+                      value: str | None = None) -> bool:
     """Whether socket `name` changes the selection probabilities of such a scene.
 
     They are ratios of importances, so rescaling every emitter by one factor leaves them as
     they were (the pixels then differ only by float rounding). They change where the scene has
     an emitter the toggle rescales and another it rescales by a different factor or not at
-    all; emissive meshes count on their own, since dropping the area changes triangles of
-    different sizes relative to each other."""
-    classes = SOCKETS[name].classes
-    touched = {classes[k] for k in kinds if k in classes}
-    if not touched:
-        return False
-    untouched = any(k not in classes for k in kinds)
-    return len(touched) > 1 or untouched or ("mesh" in kinds and classes.get("mesh") == "area")
+    all; emissive meshes count on their own under `unscaled`, since dropping the area changes
+    triangles of different sizes relative to each other."""
+    for v in _values(name, value):
+        classes = SOCKETS[name].classes.get(v, {})
+        touched = {classes[k] for k in kinds if k in classes}
+        if not touched:
+            continue
+        untouched = any(k not in classes for k in kinds)
+        if len(touched) > 1 or untouched or ("mesh" in kinds and classes.get("mesh") == "area"):
+            return True
+    return False
 
 
 def parse_assignments(text: str) -> dict[str, list[str]]:

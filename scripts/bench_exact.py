@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""Benchmark (not a test): `light_tree_energy=exact` against `scaled` on the built-in scenes.
+
+For each scene and mode (direct light only, and the scene's own bounces): a cached high-sample
+reference, then K seeds of each variant at equal samples, in alternating order. Prints and
+writes (results/bench_exact/<UTC date>/): relMSE mean with a 95 % confidence interval over
+seeds, render time (the patched binary's own "Render time", same process), efficiency
+1 / (relMSE × time) and the exact/scaled ratios with paired-seed confidence intervals, and the
+32×32 regions where `exact` is worse than `scaled` beyond their confidence interval.
+
+    python scripts/bench_exact.py [--seeds 8] [--samples 16] [--scenes narrow_spread,figure1]
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import hashlib
+import math
+import sys
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
+
+from light_tree_ab import builtin_scenes, compare, figures, runner  # noqa: E402
+from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
+
+MODES = {"direct": {"max_bounce": 0}, "full": {}}
+VARIANTS = ("scaled", "exact")
+REGION = 32
+
+
+def region_errors(img: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """Per-region relMSE on a grid of REGION×REGION blocks (partial blocks dropped)."""
+    err = compare.relative_error_map(img, ref)
+    h, w = (err.shape[0] // REGION) * REGION, (err.shape[1] // REGION) * REGION
+    return err[:h, :w].reshape(h // REGION, REGION, w // REGION, REGION).mean(axis=(1, 3))
+
+
+def paired_ratio_ci(num: list[float], den: list[float]) -> tuple[float, float]:
+    """Ratio of means and the half-width of a 95 % CI by the delta method on paired seeds."""
+    a, b = np.asarray(num), np.asarray(den)
+    ma, mb = a.mean(), b.mean()
+    if len(a) < 2 or mb == 0:
+        return float(ma / mb) if mb else math.nan, math.nan
+    cov = np.cov(a, b, ddof=1)
+    var = (cov[0, 0] / mb**2 - 2 * ma * cov[0, 1] / mb**3 + ma**2 * cov[1, 1] / mb**4) / len(a)
+    return float(ma / mb), float(1.96 * math.sqrt(max(var, 0.0)))
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenes", default=",".join(sorted(builtin_scenes.SCENES)))
+    ap.add_argument("--modes", default="direct,full")
+    ap.add_argument("--seeds", type=int, default=8)
+    ap.add_argument("--samples", type=int, default=16)
+    ap.add_argument("--reference-samples", type=int, default=2048)
+    ap.add_argument("--width", type=int, default=160)
+    ap.add_argument("--height", type=int, default=128)
+    ap.add_argument("--out", type=Path, default=None)
+    args = ap.parse_args(argv)
+    scenes = args.scenes.split(",")
+    for s in scenes:
+        if s not in builtin_scenes.SCENES:
+            ap.error(f"unknown scene '{s}'; allowed: {', '.join(sorted(builtin_scenes.SCENES))}")
+    modes = args.modes.split(",")
+    for m in modes:
+        if m not in MODES:
+            ap.error(f"unknown mode '{m}'; allowed: {', '.join(MODES)}")
+    if args.seeds < 2:
+        ap.error("--seeds must be at least 2 (confidence intervals)")
+    binary = runner.check_binary(runner.default_binary())
+    stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d")
+    out = args.out or runner.REPO_ROOT / "results" / "bench_exact" / stamp
+    cache = runner.REPO_ROOT / "results" / "references"
+    out.mkdir(parents=True, exist_ok=True)
+    cache.mkdir(parents=True, exist_ok=True)
+
+    rows = []
+    lines = ["| scene | mode | relMSE scaled | relMSE exact | relMSE ratio s/e | time ratio e/s | "
+             "efficiency ratio e/s | 32×32 regions worse |", "|---|---|---|---|---|---|---|---|"]
+    for scene in scenes:
+        xml = builtin_scenes.write_scene(scene, out / f"{scene}.xml", args.width, args.height)
+        for mode in modes:
+            extra = MODES[mode]
+            key = hashlib.sha256(xml.read_bytes() + binary.read_bytes() + repr(
+                (extra, args.reference_samples)).encode()).hexdigest()[:16]
+            ref_path = cache / f"{scene}-{mode}-{key}.exr"
+            if not ref_path.exists():
+                print(f"{scene}/{mode}: reference {args.reference_samples} spp", flush=True)
+                runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
+                                               binary=binary, extra_integrator=extra))
+            ref = compare.read_rgb(ref_path)
+            err = {v: [] for v in VARIANTS}
+            tim = {v: [] for v in VARIANTS}
+            reg = {v: [] for v in VARIANTS}
+            first = {}
+            for seed in range(args.seeds):
+                order = VARIANTS if seed % 2 == 0 else VARIANTS[::-1]
+                for v in order:
+                    exr = out / f"{scene}-{mode}-{v}-{seed}.exr"
+                    res = runner.render(runner.RenderJob(
+                        xml, exr, args.samples, seed + 1, {"light_tree_energy": v},
+                        binary=binary, extra_integrator=extra))
+                    img = compare.read_rgb(exr)
+                    err[v].append(compare.relmse(img, ref))
+                    tim[v].append(res.render_time)
+                    reg[v].append(region_errors(img, ref))
+                    first.setdefault(v, img)
+                    if seed:
+                        exr.unlink()
+            rel_ratio, rel_ci = paired_ratio_ci(err["scaled"], err["exact"])
+            time_ratio, time_ci = paired_ratio_ci(tim["exact"], tim["scaled"])
+            eff = [1 / (e * t) for e, t in zip(err["exact"], tim["exact"])]
+            eff_s = [1 / (e * t) for e, t in zip(err["scaled"], tim["scaled"])]
+            eff_ratio, eff_ci = paired_ratio_ci(eff, eff_s)
+            # A region is worse when exact's mean exceeds scaled's by more than the 95 % CI of
+            # the paired per-seed difference.
+            diff = np.stack(reg["exact"]) - np.stack(reg["scaled"])
+            half = 1.96 * diff.std(axis=0, ddof=1) / math.sqrt(args.seeds)
+            worse = int(np.sum(diff.mean(axis=0) > half))
+            total = diff.shape[1] * diff.shape[2]
+            ms, cs = compare.mean_ci(err["scaled"])
+            me, ce = compare.mean_ci(err["exact"])
+            rows.append([scene, mode, ms, cs, me, ce, rel_ratio, rel_ci, time_ratio, time_ci,
+                         eff_ratio, eff_ci, worse, total])
+            line = (f"| {scene} | {mode} | {ms:.4f} ± {cs:.4f} | {me:.4f} ± {ce:.4f} | "
+                    f"{rel_ratio:.2f} ± {rel_ci:.2f} | {time_ratio:.3f} ± {time_ci:.3f} | "
+                    f"{eff_ratio:.2f} ± {eff_ci:.2f} | {worse} of {total} |")
+            lines.append(line)
+            print(line, flush=True)
+            figures.side_by_side(out / f"{scene}-{mode}.png",
+                                 [(v, first[v]) for v in VARIANTS], ref,
+                                 f"{scene} ({mode}), {args.samples} spp, seed 1")
+    header = (f"exact vs scaled, {args.seeds} seeds, {args.samples} spp, "
+              f"{args.width}x{args.height}, reference {args.reference_samples} spp; ± is a 95 % "
+              f"confidence interval over seeds (paired for ratios)\n\n")
+    table = header + "\n".join(lines) + "\n"
+    write_text_atomic(out / "table.md", table)
+    with open(out / "table.csv.tmp", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["scene", "mode", "relmse_scaled", "ci", "relmse_exact", "ci",
+                    "relmse_ratio_scaled_over_exact", "ci", "time_ratio_exact_over_scaled", "ci",
+                    "efficiency_ratio_exact_over_scaled", "ci", "regions_worse", "regions"])
+        w.writerows(rows)
+    (out / "table.csv.tmp").replace(out / "table.csv")
+    print("\n" + table)
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except (runner.RenderError, OSError) as e:
+        print(f"bench_exact: error: {e}", file=sys.stderr)
+        sys.exit(1)
