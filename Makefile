@@ -5,7 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 BUILD_DIR ?= $(CURDIR)/build
 
-.PHONY: all deps build venv test test-cpp test-py demo bench-overhead clean
+.PHONY: all deps build venv test test-cpp test-py demo demo-xml scenes fidelity screenshot bench-overhead clean
 
 all: build venv
 
@@ -31,8 +31,27 @@ venv: $(VENV)/.stamp
 test: build venv
 	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) -m pytest -q tests
 
+# The A/B of the Figure-1-like .blend through the add-on's exporter (results/demo/).
 demo: build venv
-	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/demo.py
+	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/ab_render.py blend_files/figure1.blend \
+	  --samples 16 --seeds 4 --reference-samples 512 --percentage 60 --out results/demo
+
+# The earlier demo: the built-in Figure-1-like XML scene, one seed.
+demo-xml: build venv
+	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/demo.py --out results/demo-xml
+
+# Re-make blend_files/ (committed) from scripts/make_scenes.py.
+scenes: venv
+	$(PY) scripts/make_scenes.py
+
+# Exporter fidelity against stock Blender, every scene (the test's numbers, printed).
+fidelity: build venv
+	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/fidelity.py blend_files/*.blend \
+	  --json results/fidelity/fidelity.json
+
+# A real Blender window (Debian trixie's blender in build/trixie-root, ~1.8 GB): the panel.
+screenshot: build
+	scripts/screenshot.sh
 
 bench-overhead: build venv
 	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/bench_overhead.py

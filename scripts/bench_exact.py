@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Benchmark (not a test): `light_tree_energy=exact` against `scaled` on the built-in scenes.
+"""Benchmark (not a test): a variant against the default on the built-in scenes; by default
+`light_tree_energy=exact` against `scaled`.
 
 For each scene and mode (direct light only, and the scene's own bounces): a cached high-sample
 reference, then K seeds of each variant at equal samples, in alternating order. Prints and
@@ -9,6 +10,7 @@ seeds, render time (the patched binary's own "Render time", same process), effic
 32×32 regions where `exact` is worse than `scaled` beyond their confidence interval.
 
     python scripts/bench_exact.py [--seeds 8] [--samples 16] [--scenes narrow_spread,figure1]
+    python scripts/bench_exact.py --socket light_tree_point_realign --values false,true
 """
 from __future__ import annotations
 
@@ -24,11 +26,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 
-from light_tree_ab import builtin_scenes, compare, figures, runner  # noqa: E402
+from light_tree_ab import builtin_scenes, compare, figures, runner, variants  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
 MODES = {"direct": {"max_bounce": 0}, "full": {}}
-VARIANTS = ("scaled", "exact")
 REGION = 32
 
 
@@ -60,7 +61,18 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--width", type=int, default=160)
     ap.add_argument("--height", type=int, default=128)
     ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--socket", default="light_tree_energy", choices=sorted(variants.SOCKETS))
+    ap.add_argument("--values", default="scaled,exact",
+                    help="BASE,CANDIDATE: the ratios are candidate against base")
     args = ap.parse_args(argv)
+    VARIANTS = tuple(args.values.split(","))
+    try:
+        if len(VARIANTS) != 2:
+            raise ValueError(f"--values takes two values, got {args.values!r}")
+        variants.check(args.socket, VARIANTS)
+    except ValueError as e:
+        ap.error(str(e))
+    base_v, cand_v = VARIANTS
     scenes = args.scenes.split(",")
     for s in scenes:
         if s not in builtin_scenes.SCENES:
@@ -72,26 +84,31 @@ def main(argv: list[str]) -> int:
     if args.seeds < 2:
         ap.error("--seeds must be at least 2 (confidence intervals)")
     binary = runner.check_binary(runner.default_binary())
+    # References: the unpatched control at its only setting, which the patched default
+    # reproduces bit for bit (tested); so they stay valid while the series changes.
+    ref_binary = runner.check_binary(runner.default_binary("unpatched"))
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d")
-    out = args.out or runner.REPO_ROOT / "results" / "bench_exact" / stamp
+    out = args.out or runner.REPO_ROOT / "results" / "bench_exact" / f"{stamp}-{args.socket}"
     cache = runner.REPO_ROOT / "results" / "references"
     out.mkdir(parents=True, exist_ok=True)
     cache.mkdir(parents=True, exist_ok=True)
 
     rows = []
-    lines = ["| scene | mode | relMSE scaled | relMSE exact | relMSE ratio s/e | time ratio e/s | "
-             "efficiency ratio e/s | 32×32 regions worse |", "|---|---|---|---|---|---|---|---|"]
+    b, c = base_v, cand_v
+    lines = [f"| scene | mode | relMSE {b} | relMSE {c} | relMSE ratio {b}/{c} | "
+             f"time ratio {c}/{b} | efficiency ratio {c}/{b} | 32×32 regions worse |",
+             "|---|---|---|---|---|---|---|---|"]
     for scene in scenes:
         xml = builtin_scenes.write_scene(scene, out / f"{scene}.xml", args.width, args.height)
         for mode in modes:
             extra = MODES[mode]
-            key = hashlib.sha256(xml.read_bytes() + binary.read_bytes() + repr(
+            key = hashlib.sha256(xml.read_bytes() + ref_binary.read_bytes() + repr(
                 (extra, args.reference_samples)).encode()).hexdigest()[:16]
             ref_path = cache / f"{scene}-{mode}-{key}.exr"
             if not ref_path.exists():
                 print(f"{scene}/{mode}: reference {args.reference_samples} spp", flush=True)
                 runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
-                                               binary=binary, extra_integrator=extra))
+                                               binary=ref_binary, extra_integrator=extra))
             ref = compare.read_rgb(ref_path)
             err = {v: [] for v in VARIANTS}
             tim = {v: [] for v in VARIANTS}
@@ -102,7 +119,7 @@ def main(argv: list[str]) -> int:
                 for v in order:
                     exr = out / f"{scene}-{mode}-{v}-{seed}.exr"
                     res = runner.render(runner.RenderJob(
-                        xml, exr, args.samples, seed + 1, {"light_tree_energy": v},
+                        xml, exr, args.samples, seed + 1, {args.socket: v},
                         binary=binary, extra_integrator=extra))
                     img = compare.read_rgb(exr)
                     err[v].append(compare.relmse(img, ref))
@@ -111,19 +128,19 @@ def main(argv: list[str]) -> int:
                     first.setdefault(v, img)
                     if seed:
                         exr.unlink()
-            rel_ratio, rel_ci = paired_ratio_ci(err["scaled"], err["exact"])
-            time_ratio, time_ci = paired_ratio_ci(tim["exact"], tim["scaled"])
-            eff = [1 / (e * t) for e, t in zip(err["exact"], tim["exact"])]
-            eff_s = [1 / (e * t) for e, t in zip(err["scaled"], tim["scaled"])]
+            rel_ratio, rel_ci = paired_ratio_ci(err[base_v], err[cand_v])
+            time_ratio, time_ci = paired_ratio_ci(tim[cand_v], tim[base_v])
+            eff = [1 / (e * t) for e, t in zip(err[cand_v], tim[cand_v])]
+            eff_s = [1 / (e * t) for e, t in zip(err[base_v], tim[base_v])]
             eff_ratio, eff_ci = paired_ratio_ci(eff, eff_s)
-            # A region is worse when exact's mean exceeds scaled's by more than the 95 % CI of
-            # the paired per-seed difference.
-            diff = np.stack(reg["exact"]) - np.stack(reg["scaled"])
+            # A region is worse when the candidate's mean exceeds the base's by more than the
+            # 95 % CI of the paired per-seed difference.
+            diff = np.stack(reg[cand_v]) - np.stack(reg[base_v])
             half = 1.96 * diff.std(axis=0, ddof=1) / math.sqrt(args.seeds)
             worse = int(np.sum(diff.mean(axis=0) > half))
             total = diff.shape[1] * diff.shape[2]
-            ms, cs = compare.mean_ci(err["scaled"])
-            me, ce = compare.mean_ci(err["exact"])
+            ms, cs = compare.mean_ci(err[base_v])
+            me, ce = compare.mean_ci(err[cand_v])
             rows.append([scene, mode, ms, cs, me, ce, rel_ratio, rel_ci, time_ratio, time_ci,
                          eff_ratio, eff_ci, worse, total])
             line = (f"| {scene} | {mode} | {ms:.4f} ± {cs:.4f} | {me:.4f} ± {ce:.4f} | "
@@ -134,16 +151,16 @@ def main(argv: list[str]) -> int:
             figures.side_by_side(out / f"{scene}-{mode}.png",
                                  [(v, first[v]) for v in VARIANTS], ref,
                                  f"{scene} ({mode}), {args.samples} spp, seed 1")
-    header = (f"exact vs scaled, {args.seeds} seeds, {args.samples} spp, "
+    header = (f"{args.socket}: {cand_v} vs {base_v}, {args.seeds} seeds, {args.samples} spp, "
               f"{args.width}x{args.height}, reference {args.reference_samples} spp; ± is a 95 % "
               f"confidence interval over seeds (paired for ratios)\n\n")
     table = header + "\n".join(lines) + "\n"
     write_text_atomic(out / "table.md", table)
     with open(out / "table.csv.tmp", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["scene", "mode", "relmse_scaled", "ci", "relmse_exact", "ci",
-                    "relmse_ratio_scaled_over_exact", "ci", "time_ratio_exact_over_scaled", "ci",
-                    "efficiency_ratio_exact_over_scaled", "ci", "regions_worse", "regions"])
+        w.writerow(["scene", "mode", f"relmse_{b}", "ci", f"relmse_{c}", "ci",
+                    f"relmse_ratio_{b}_over_{c}", "ci", f"time_ratio_{c}_over_{b}", "ci",
+                    f"efficiency_ratio_{c}_over_{b}", "ci", "regions_worse", "regions"])
         w.writerows(rows)
     (out / "table.csv.tmp").replace(out / "table.csv")
     print("\n" + table)

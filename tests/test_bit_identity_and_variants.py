@@ -62,12 +62,15 @@ def test_uniform_rescale_is_only_rounding(scene_dir, tmp_path, patched):
     assert compare.relmse(other, base) < 1e-6
 
 
-@pytest.mark.parametrize("name", sorted(variants.SOCKETS))
+ENUMS = sorted(n for n, s in variants.SOCKETS.items() if s.kind == "enum")
+
+
+@pytest.mark.parametrize("name", ENUMS)
 def test_binary_accepts_exactly_the_table(name, patched):
     assert sorted(runner.allowed_values(name, patched)) == sorted(variants.SOCKETS[name].values)
 
 
-@pytest.mark.parametrize("name", sorted(variants.SOCKETS))
+@pytest.mark.parametrize("name", ENUMS)
 def test_unknown_value_is_an_error(name, scene_dir, tmp_path, patched):
     # The bad integrator goes into a copy of the scene itself.
     wrapper = tmp_path / "bad.xml"

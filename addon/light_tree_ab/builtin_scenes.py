@@ -182,6 +182,19 @@ def narrow_spread(doc: CyclesXML, width: int, height: int) -> None:
     _black_world(doc)
 
 
+def points_grid(doc: CyclesXML, width: int, height: int) -> None:
+    """64 small point lights of varied strength in a grid above the room, black world: many
+    clusters of point lights only (the realignment's case)."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    for i in range(8):
+        for j in range(8):
+            k = (i * 8 + j) * 2654435761 % 997 / 997.0  # deterministic spread of strengths
+            _lamp(doc, "point", light_tfm((-4.2 + 1.2 * i, -3.5 + 0.9 * j, 0.6 + 0.5 * (i % 3))),
+                  (1.0 + 6.0 * k, 1.0 + 5.0 * k, 1.0 + 4.0 * (1 - k)), size=0.05)
+    _black_world(doc)
+
+
 # name -> (builder, light kinds present)
 SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] = {
     "figure1": (figure1, frozenset({"point", "spot", "area", "sun", "mesh", "background"})),
@@ -191,6 +204,7 @@ SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] 
     "sun_sky": (sun_sky, frozenset({"sun", "point", "background"})),
     "sun_only": (sun_only, frozenset({"sun"})),
     "narrow_spread": (narrow_spread, frozenset({"area_spread", "point", "sun"})),
+    "points_grid": (points_grid, frozenset({"point", "point_cluster"})),
 }
 
 

@@ -73,3 +73,46 @@ def to_srgb8(linear: np.ndarray, exposure: float = 0.0) -> np.ndarray:
 def _check_shapes(x: np.ndarray, ref: np.ndarray) -> None:
     if x.shape != ref.shape:
         raise ValueError(f"image sizes differ: {x.shape} vs reference {ref.shape}")
+
+
+def mean_relative_difference(a: np.ndarray, b: np.ndarray) -> float:
+    """(mean(a) − mean(b)) / mean(b) over all pixels and channels: a global brightness bias."""
+    _check_shapes(a, b)
+    mb = float(np.mean(b, dtype=np.float64))
+    return (float(np.mean(a, dtype=np.float64)) - mb) / mb
+
+
+def block_z_scores(a_seeds: np.ndarray, b_seeds: np.ndarray, block: int = 8) -> np.ndarray:
+    """Per block×block tile and channel: the difference of the seed-averaged tile means of two
+    renderers, in standard errors. Inputs are K×H×W×3 stacks of independent seeds.
+
+    The standard error of a tile mean comes from the per-pixel variances over seeds, pooled
+    over the tile's pixels (path-traced pixels are independent: Cycles' filter importance-
+    samples each sample into one pixel), which gives 64·(K−1) degrees of freedom per tile
+    instead of K−1: a 5σ threshold then means what it says."""
+    if a_seeds.shape[1:] != b_seeds.shape[1:]:
+        raise ValueError(f"image sizes differ: {a_seeds.shape[1:]} vs {b_seeds.shape[1:]}")
+    if min(len(a_seeds), len(b_seeds)) < 2:
+        raise ValueError("standard errors need at least two seeds per renderer")
+    _, h, w, c = a_seeds.shape
+    hb, wb = h // block, w // block
+
+    def tiles(x: np.ndarray) -> np.ndarray:
+        x = x[:hb * block, :wb * block].astype(np.float64)
+        return x.reshape(hb, block, wb, block, c)
+
+    def mean_and_var(stack: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        k = len(stack)
+        m = tiles(stack.mean(axis=0)).mean(axis=(1, 3))
+        # Variance of the seed mean per pixel, summed over the tile, over the pixel count².
+        v = tiles(stack.var(axis=0, ddof=1) / k).sum(axis=(1, 3)) / (block * block) ** 2
+        return m, v
+
+    ma, va = mean_and_var(a_seeds)
+    mb, vb = mean_and_var(b_seeds)
+    # Noise-free tiles (a directly seen constant world) have no standard error: there a float
+    # rounding difference (1e-5 relative) is the scale, so that only a real difference counts.
+    se = np.maximum(np.sqrt(va + vb), 1e-5 * np.maximum(np.abs(ma), np.abs(mb)))
+    diff = np.abs(ma - mb)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(se > 0, diff / se, np.where(diff == 0, 0.0, np.inf))

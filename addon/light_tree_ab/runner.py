@@ -159,7 +159,10 @@ def _last_error_line(log: str) -> str:
 
 
 def allowed_values(socket: str, binary: os.PathLike | str | None = None) -> list[str]:
-    """Ask the binary which values `socket` takes: it rejects an invalid one and lists them."""
+    """Ask the binary which values `socket` takes: it rejects an invalid one and lists them.
+    Boolean sockets are not asked (the XML reader parses any word as a boolean)."""
+    if socket in variants.SOCKETS and variants.SOCKETS[socket].kind == "bool":
+        return list(variants.SOCKETS[socket].values)
     binary = check_binary(binary or default_binary())
     with tempfile.TemporaryDirectory(prefix="ltab-probe-") as tmp:
         doc = CyclesXML()

@@ -20,12 +20,16 @@ class Socket:
     # (`changes_estimator()`).
     classes: dict[str, dict[str, str]]
     doc: str
+    # "enum": the binary rejects unknown values and lists the allowed ones (probed by
+    # `runner.allowed_values()`); "bool": written as false/true, which the XML reader parses.
+    kind: str = "enum"
 
 
 # Light kinds, as the exporters report them. "area_spread": an area light with spread < 180°;
-# "unnormalized": any light with normalize off (its `exact` energy differs from `scaled`).
+# "unnormalized": any light with normalize off (its `exact` energy differs from `scaled`);
+# "point_cluster": two or more point lights (a single one is never a cluster).
 ALL_KINDS = ("point", "spot", "area", "area_spread", "sun", "mesh", "background",
-             "unnormalized")
+             "unnormalized", "point_cluster")
 
 SOCKETS: dict[str, Socket] = {
     s.name: s
@@ -34,7 +38,8 @@ SOCKETS: dict[str, Socket] = {
                {
                    # scaled -> unscaled drops 1/(4π) for point and spot, 1/π for area, the
                    # triangle area for mesh, π·L̄ for the background; the sun's E is S in both.
-                   "unscaled": {"point": "1/4pi", "spot": "1/4pi", "area": "1/pi",
+                   "unscaled": {"point": "1/4pi", "point_cluster": "1/4pi", "spot": "1/4pi",
+                                "area": "1/pi",
                                 "area_spread": "1/pi", "mesh": "area", "background": "pi*L",
                                 "unnormalized": "unnormalized"},
                    # scaled -> exact: the spread's peak (and the kernel falloff), the
@@ -49,6 +54,11 @@ SOCKETS: dict[str, Socket] = {
                {"mean": {"background": "L"}},
                "Average radiance of the world map: plain pixel mean or sin θ (solid-angle) "
                "weighted (upstream)."),
+        Socket("light_tree_point_realign", ("false", "true"), "false",
+               {"true": {"point_cluster": "realigned"}},
+               "Kernel option: point the cone of a cluster of point lights at the shading point "
+               "during traversal (the design note's open question); off upstream.",
+               kind="bool"),
     )
 }
 

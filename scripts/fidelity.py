@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Fidelity of the exporter: render a .blend with stock Blender Cycles (the `bpy` module) and
+with the patched standalone through the exporter, at default variants, over K seeds, and
+compare: the mean relative difference of the images and, per 8×8 block and channel, the
+difference of the block means in standard errors (estimated from the seeds).
+
+    python scripts/fidelity.py SCENE.blend [...] [--samples 16] [--seeds 6] [--percentage 30]
+        [--out DIR] [--json FILE]
+
+Prints one line per scene; `--json` writes every number (tests/test_fidelity.py reads it).
+Exit status 1 on an error (one line on stderr), not on a disagreement: judging is the test's.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
+
+import bpy  # noqa: E402
+import numpy as np  # noqa: E402
+
+from light_tree_ab import compare, runner  # noqa: E402
+from light_tree_ab.export.scene import export_depsgraph  # noqa: E402
+from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
+
+
+def _stock_render(scene: bpy.types.Scene, seed: int, path: Path) -> None:
+    scene.cycles.seed = seed
+    scene.cycles.use_animated_seed = False
+    scene.render.image_settings.file_format = "OPEN_EXR"
+    scene.render.image_settings.color_depth = "32"
+    scene.render.image_settings.exr_codec = "ZIP"
+    scene.render.use_compositing = False
+    scene.render.use_sequencer = False
+    scene.render.filepath = str(path)
+    bpy.ops.render.render(write_still=True)
+
+
+def compare_scene(blend: Path, out: Path, samples: int, seeds: int, percentage: int,
+                  binary: Path) -> dict:
+    bpy.ops.wm.open_mainfile(filepath=str(blend), load_ui=False)
+    scene = bpy.context.scene
+    scene.render.resolution_percentage = percentage
+    scene.cycles.samples = samples
+    scene.cycles.device = "CPU"
+    out.mkdir(parents=True, exist_ok=True)
+    exported = export_depsgraph(bpy.context.evaluated_depsgraph_get(), out / "scene.xml")
+    stock, ours, t_stock, t_ours = [], [], [], []
+    for seed in range(seeds):
+        path = out / f"stock_seed{seed}.exr"
+        _stock_render(scene, seed, path)
+        stock.append(compare.read_rgb(path))
+        res = runner.render(runner.RenderJob(exported.path, out / f"patched_seed{seed}.exr",
+                                             samples, seed, binary=binary))
+        ours.append(compare.read_rgb(res.output))
+        t_ours.append(res.render_time)
+    a, b = np.stack(ours), np.stack(stock)
+    z = compare.block_z_scores(a, b)
+    worst = np.unravel_index(int(np.argmax(z)), z.shape)
+    return {"scene": blend.name, "width": int(a.shape[2]), "height": int(a.shape[1]),
+            "samples": samples, "seeds": seeds, "light_kinds": sorted(exported.light_kinds),
+            "warnings": exported.warnings,
+            "mean_patched": float(a.mean()), "mean_stock": float(b.mean()),
+            "mean_relative_difference": compare.mean_relative_difference(a.mean(0), b.mean(0)),
+            "max_block_z": float(z.max()), "blocks": int(z.size),
+            "worst_block": {"row": int(worst[0]), "col": int(worst[1]),
+                            "channel": int(worst[2])}}
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser(prog="fidelity.py", description=__doc__.splitlines()[0])
+    ap.add_argument("blends", nargs="+", type=Path)
+    ap.add_argument("--samples", type=int, default=16)
+    ap.add_argument("--seeds", type=int, default=6)
+    ap.add_argument("--percentage", type=int, default=30)
+    ap.add_argument("--out", type=Path, default=runner.REPO_ROOT / "results" / "fidelity")
+    ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument("--binary", type=Path, default=runner.default_binary())
+    args = ap.parse_args(argv)
+    try:
+        runner.check_binary(args.binary)
+        rows = []
+        for blend in args.blends:
+            if not blend.is_file():
+                raise runner.RenderError(f"cannot read {blend}: no such file")
+            row = compare_scene(blend.resolve(), args.out / blend.stem, args.samples, args.seeds,
+                                args.percentage, args.binary)
+            rows.append(row)
+            print(f"fidelity: {row['scene']:20s} {row['width']}x{row['height']} "
+                  f"mean rel. diff {100 * row['mean_relative_difference']:+.3f} %  "
+                  f"max |block z| {row['max_block_z']:.2f} of {row['blocks']}", flush=True)
+        if args.json:
+            args.json.parent.mkdir(parents=True, exist_ok=True)
+            write_text_atomic(args.json, json.dumps(rows, indent=2) + "\n")
+    except (runner.RenderError, OSError, ValueError, RuntimeError) as e:
+        print(f"fidelity: error: {str(e).strip().splitlines()[-1]}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,95 @@
+"""scripts/ab_render.py, headless with the bpy module: the report, the pictures, the toggles it
+leaves out and why, and one-line errors that leave earlier results as they were."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import REPO
+
+SCRIPT = REPO / "scripts" / "ab_render.py"
+FAST = ["--samples", "2", "--seeds", "2", "--reference-samples", "8", "--percentage", "20"]
+
+
+def _run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(SCRIPT), *args], capture_output=True, text=True,
+                          timeout=600)
+
+
+@pytest.fixture(scope="module")
+def figure1(tmp_path_factory, patched) -> Path:
+    out = tmp_path_factory.mktemp("ab_figure1")
+    proc = _run(str(REPO / "blend_files" / "figure1.blend"), "--variants",
+                "light_tree_energy=unscaled,scaled", "--variants", "background_energy=mean",
+                *FAST, "--out", str(out), "--binary", str(patched))
+    assert proc.returncode == 0, proc.stderr
+    return out
+
+
+def test_report_has_every_number(figure1):
+    data = json.loads((figure1 / "report.json").read_text())
+    labels = [v["label"] for v in data["variants"]]
+    assert labels == ["default", "light_tree_energy=unscaled", "background_energy=mean"]
+    assert set(data["light_kinds"]) == {"point", "spot", "area", "sun", "mesh", "background"}
+    for v in data["variants"]:
+        assert len(v["per_seed"]["relmse"]) == 2 and v["relmse"] > 0 and v["rmse"] > 0
+        assert v["render_time_s"] > 0 and v["relmse_ci95"] is not None
+        assert v["efficiency"] == pytest.approx(1 / (v["relmse"] * v["render_time_s"]))
+        for name in v["files"]:
+            assert (figure1 / name).is_file()
+    base = data["variants"][0]
+    assert base["equal_time_relmse_ratio"] == pytest.approx(1.0)
+    other = data["variants"][1]
+    assert other["equal_error_time_ratio"] == pytest.approx(base["efficiency"] /
+                                                            other["efficiency"])
+    md = (figure1 / "report.md").read_text()
+    assert "| light_tree_energy=unscaled |" in md and "side_by_side.png" in md
+    assert (figure1 / "side_by_side.png").stat().st_size > 10_000
+
+
+def test_a_toggle_that_cannot_change_the_scene_is_not_rendered(tmp_path, patched):
+    # sun.blend: a sun and a constant world. No light the energy toggles rescale.
+    proc = _run(str(REPO / "blend_files" / "sun.blend"), *FAST, "--out", str(tmp_path),
+                "--binary", str(patched))
+    assert proc.returncode == 0, proc.stderr
+    data = json.loads((tmp_path / "report.json").read_text())
+    assert [v["label"] for v in data["variants"]] == ["default"]
+    skipped = {(s["socket"], s["value"]) for s in data["not_rendered"]}
+    assert ("light_tree_energy", "unscaled") in skipped and ("background_energy", "mean") in skipped
+    assert "sun" in next(s["reason"] for s in data["not_rendered"])
+    assert "## Not rendered" in (tmp_path / "report.md").read_text()
+    assert not list(tmp_path.glob("light_tree_energy-*"))
+
+
+def _snapshot(folder: Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()}
+
+
+@pytest.mark.parametrize("case", ["binary", "blend", "variant", "output"])
+def test_bad_input_is_one_line_and_keeps_earlier_results(figure1, tmp_path, patched, case):
+    before = _snapshot(figure1)
+    blend, binary, extra = str(REPO / "blend_files" / "figure1.blend"), str(patched), []
+    out = str(figure1)
+    if case == "binary":
+        binary = str(tmp_path / "no-such-cycles")
+    elif case == "blend":
+        (tmp_path / "broken.blend").write_text("not a blend file")
+        blend = str(tmp_path / "broken.blend")
+    elif case == "variant":
+        extra = ["--variants", "light_tree_energy=exakt"]
+    else:
+        (tmp_path / "file").write_text("")
+        out = str(tmp_path / "file" / "sub")   # a folder under a file: cannot be created
+    proc = _run(blend, *extra, *FAST, "--out", out, "--binary", binary)
+    assert proc.returncode == 1
+    lines = [l for l in proc.stderr.splitlines() if l.strip()]
+    assert len(lines) == 1 and lines[0].startswith("ab_render: error: "), proc.stderr
+    expected = {"binary": ["no-such-cycles", "make build"], "blend": ["broken.blend"],
+                "variant": ["exakt", "allowed", "scaled"], "output": ["output folder"]}[case]
+    for word in expected:
+        assert word in lines[0], lines[0]
+    assert _snapshot(figure1) == before

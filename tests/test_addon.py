@@ -1,0 +1,125 @@
+"""The add-on in bpy: installed and enabled as a 4.2+ extension (from a zip built here, in a
+private HOME), loaded as a legacy add-on, its properties, symmetric register/unregister, the
+panel's place, and F12 through the patched binary. Each case runs in a fresh Python, since an
+installed extension and registered classes are process-wide."""
+from __future__ import annotations
+
+import ast
+import json
+import os
+import subprocess
+import sys
+import textwrap
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from conftest import BUILD, REPO
+
+ADDON = REPO / "addon" / "light_tree_ab"
+
+
+def _bpy(code: str, home: Path) -> dict:
+    """Run `code` with bpy in a fresh interpreter; it sets `out` (a dict), printed as JSON."""
+    # os._exit: bpy 4.3.0 as a module segfaults at interpreter exit once any class has been
+    # registered (a bare Operator is enough), add-on or not; the result is printed before.
+    script = "import json, os, sys\nout = {}\n" + textwrap.dedent(code) + \
+        "\nprint('RESULT ' + json.dumps(out), flush=True)\nos._exit(0)\n"
+    # LTAB_BUILD_DIR: an installed extension lives outside the project, so it finds the
+    # project's build through this variable (or the path set in the panel).
+    env = {**os.environ, "HOME": str(home), "BLENDER_USER_RESOURCES": str(home / "blender"),
+           "LTAB_BUILD_DIR": str(BUILD)}
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          env=env, timeout=300, cwd=str(REPO))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    line = next(l for l in proc.stdout.splitlines() if l.startswith("RESULT "))
+    return json.loads(line[len("RESULT "):])
+
+
+@pytest.fixture(scope="module")
+def package(tmp_path_factory) -> Path:
+    """The extension zip: the manifest at its root, as `blender --command extension build`."""
+    path = tmp_path_factory.mktemp("ext") / "light_tree_ab-0.1.0.zip"
+    with zipfile.ZipFile(path, "w") as z:
+        for f in ADDON.rglob("*"):
+            if f.is_file() and "__pycache__" not in f.parts:
+                z.write(f, f.relative_to(ADDON))
+    return path
+
+
+def test_installs_as_extension_and_registers_symmetrically(package, tmp_path):
+    out = _bpy(f"""
+        import bpy
+        bpy.ops.extensions.package_install_files(filepath={str(package)!r},
+                                                 repo="user_default", enable_on_install=True)
+        out["enabled"] = [a for a in bpy.context.preferences.addons.keys() if "light_tree_ab" in a]
+        import importlib
+        mod = importlib.import_module(out["enabled"][0])
+        s = bpy.context.scene.light_tree_ab
+        out["props"] = sorted(p for p in s.bl_rna.properties.keys() if p not in ("rna_type", "name"))
+        # A dynamic enum lists its items only through an error: set a value it lacks.
+        try:
+            s.light_tree_energy = "__none__"
+        except TypeError as e:
+            out["enum_values"] = str(e).split(" not found in ")[1]
+        P = bpy.types.LIGHTTREEAB_PT_variants
+        out["panel"] = [P.bl_space_type, P.bl_region_type, P.bl_context,
+                        getattr(P, "bl_parent_id", "")]
+        out["engine_in_cycles_panels"] = "LIGHT_TREE_AB" in bpy.types.CYCLES_RENDER_PT_sampling.COMPAT_ENGINES
+        cycles = []
+        for i in range(2):
+            mod.unregister()
+            cycles.append([hasattr(bpy.types.Scene, "light_tree_ab"),
+                           hasattr(bpy.types, "LIGHTTREEAB_PT_variants"),
+                           "LIGHT_TREE_AB" in bpy.types.CYCLES_RENDER_PT_sampling.COMPAT_ENGINES])
+            mod.register()
+            cycles.append([hasattr(bpy.types.Scene, "light_tree_ab"),
+                           hasattr(bpy.types, "LIGHTTREEAB_PT_variants"),
+                           "LIGHT_TREE_AB" in bpy.types.CYCLES_RENDER_PT_sampling.COMPAT_ENGINES])
+        out["cycles"] = cycles
+        """, tmp_path)
+    assert out["enabled"] == ["bl_ext.user_default.light_tree_ab"]
+    from light_tree_ab import variants
+    for name in variants.SOCKETS:
+        assert name in out["props"] and f"ab_{name}" in out["props"]
+    assert {"binary", "ab_samples", "ab_seeds", "ab_reference_samples"} <= set(out["props"])
+    # The enum is what the binary accepts (the default binary is the project's build).
+    from light_tree_ab import runner
+    accepted = runner.allowed_values("light_tree_energy", BUILD / "patched" / "bin" / "cycles")
+    assert sorted(ast.literal_eval(out["enum_values"])) == sorted(accepted)
+    assert ast.literal_eval(out["enum_values"])[:2] == ("unscaled", "scaled")   # the table's order first
+    assert out["panel"] == ["PROPERTIES", "WINDOW", "render", "CYCLES_RENDER_PT_sampling_lights"]
+    assert out["engine_in_cycles_panels"]
+    assert out["cycles"] == [[False, False, False], [True, True, True]] * 2
+
+
+def test_loads_as_legacy_addon_and_f12_renders_through_the_patched_binary(tmp_path, patched):
+    blend = REPO / "blend_files" / "point.blend"
+    out = _bpy(f"""
+        sys.path.insert(0, {str(REPO / "addon")!r})
+        import bpy, addon_utils
+        bpy.ops.wm.open_mainfile(filepath={str(blend)!r})
+        out["module"] = bool(addon_utils.enable("light_tree_ab", default_set=True))
+        sc = bpy.context.scene
+        sc.render.engine = "LIGHT_TREE_AB"
+        sc.render.resolution_percentage = 20
+        sc.cycles.samples = 2
+        sc.light_tree_ab.binary = {str(patched)!r}
+        sc.light_tree_ab.light_tree_energy = "unscaled"
+        sc.render.image_settings.file_format = "OPEN_EXR"
+        sc.render.image_settings.color_depth = "32"
+        sc.render.filepath = {str(tmp_path / "f12.exr")!r}
+        out["render"] = list(bpy.ops.render.render(write_still=True))
+        from light_tree_ab.export.scene import export_depsgraph
+        export_depsgraph(bpy.context.evaluated_depsgraph_get(), {str(tmp_path / "s.xml")!r})
+        addon_utils.disable("light_tree_ab")
+        out["after_disable"] = hasattr(bpy.types.Scene, "light_tree_ab")
+        """, tmp_path)
+    assert out["module"] and out["render"] == ["FINISHED"] and not out["after_disable"]
+    from light_tree_ab import compare, runner
+    ref = runner.render(runner.RenderJob(tmp_path / "s.xml", tmp_path / "direct.exr", 2, 0,
+                                         {"light_tree_energy": "unscaled"}, binary=patched))
+    f12, direct = compare.read_rgb(tmp_path / "f12.exr"), compare.read_rgb(ref.output)
+    assert f12.shape == direct.shape == (48, 64, 3)
+    assert compare.bit_identical(f12, direct)
