@@ -34,7 +34,8 @@ def test_report_has_every_number(figure1):
     data = json.loads((figure1 / "report.json").read_text())
     labels = [v["label"] for v in data["variants"]]
     assert labels == ["default", "light_tree_energy=unscaled", "background_energy=mean"]
-    assert set(data["light_kinds"]) == {"point", "spot", "area", "sun", "mesh", "background"}
+    assert set(data["light_kinds"]) == {"point", "point_cluster", "spot", "area", "sun", "mesh",
+                                        "background"}
     for v in data["variants"]:
         assert len(v["per_seed"]["relmse"]) == 2 and v["relmse"] > 0 and v["rmse"] > 0
         assert v["render_time_s"] > 0 and v["relmse_ci95"] is not None

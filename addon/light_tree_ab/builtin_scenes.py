@@ -198,7 +198,7 @@ def points_grid(doc: CyclesXML, width: int, height: int) -> None:
 # name -> (builder, light kinds present)
 SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] = {
     "figure1": (figure1, frozenset({"point", "spot", "area", "sun", "mesh", "background"})),
-    "lamps": (lamps, frozenset({"point", "spot", "sun"})),
+    "lamps": (lamps, frozenset({"point", "point_cluster", "spot", "sun"})),
     "point_spot": (point_spot, frozenset({"point", "spot"})),
     "area_mesh": (area_mesh, frozenset({"area", "mesh"})),
     "sun_sky": (sun_sky, frozenset({"sun", "point", "background"})),

@@ -27,9 +27,13 @@ class Socket:
 
 # Light kinds, as the exporters report them. "area_spread": an area light with spread < 180°;
 # "unnormalized": any light with normalize off (its `exact` energy differs from `scaled`);
-# "point_cluster": two or more point lights (a single one is never a cluster).
+# "point_cluster": two or more point lights, which the tree may group into a cluster of point
+# lights only (a single one never is; two far apart may not be, so this is a "can").
 ALL_KINDS = ("point", "spot", "area", "area_spread", "sun", "mesh", "background",
              "unnormalized", "point_cluster")
+
+# Kinds that make a toggle able to change a scene, but not certain to.
+MAY_KINDS = frozenset({"point_cluster"})
 
 SOCKETS: dict[str, Socket] = {
     s.name: s
@@ -42,14 +46,13 @@ SOCKETS: dict[str, Socket] = {
                                 "area": "1/pi",
                                 "area_spread": "1/pi", "mesh": "area", "background": "pi*L",
                                 "unnormalized": "unnormalized"},
-                   # scaled -> exact: the spread's peak (and the kernel falloff), the
-                   # background's shader estimate counted once, normalize-off terms.
-                   "exact": {"area_spread": "spread peak", "background": "shader once",
-                             "unnormalized": "unnormalized"},
+                   # scaled -> exact: the spread's peak (and the kernel falloff) and the
+                   # normalize-off terms; the background stays as scaled (measured).
+                   "exact": {"area_spread": "spread peak", "unnormalized": "unnormalized"},
                },
                "Emitter energy in the light tree: raw strength (the design note's 'before'), "
                "strength times each kernel's eval_fac scaling (upstream), or the peak of each "
-               "kernel's full evaluation (spread, normalize off, background counted once)."),
+               "kernel's full evaluation (area spread, normalize off)."),
         Socket("background_energy", ("mean", "sin_theta"), "sin_theta",
                {"mean": {"background": "L"}},
                "Average radiance of the world map: plain pixel mean or sin θ (solid-angle) "
@@ -86,7 +89,8 @@ def changes_estimator(name: str, kinds: frozenset[str] | set[str],
     triangles of different sizes relative to each other."""
     for v in _values(name, value):
         classes = SOCKETS[name].classes.get(v, {})
-        touched = {classes[k] for k in kinds if k in classes}
+        # A kind that only may form what the toggle acts on proves nothing here.
+        touched = {classes[k] for k in kinds if k in classes and k not in MAY_KINDS}
         if not touched:
             continue
         untouched = any(k not in classes for k in kinds)

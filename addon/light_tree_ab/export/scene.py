@@ -191,6 +191,8 @@ class _Exporter:
             self.doc.light(ltype, tfm, **attrs)
         if kind == "area" and data.spread < math.pi - 1e-6:
             kind = "area_spread"   # the variants table's kind for a narrowed area light
+        if kind == "point" and "point" in self.kinds:
+            self.kinds.add("point_cluster")  # two or more: the tree may group them
         self.kinds.add(kind)
         return bool(attrs["is_portal"])
 
