@@ -38,3 +38,12 @@ def render(binary: Path, scene: Path, out: Path, variant: dict | None = None, sa
            seed: int = 3):
     runner.render(runner.RenderJob(scene, out, samples, seed, variant or {}, binary=binary))
     return compare.read_rgb(out)
+
+
+def pytest_terminal_summary(terminalreporter):
+    """Print the stress matrix's size in every run (CI's log shows it)."""
+    from light_tree_ab import stress_scenes, variants
+    settings = 1 + sum(len(s.values) - 1 for s in variants.SOCKETS.values())
+    terminalreporter.write_line(
+        f"stress matrix: {len(stress_scenes.VALID)} valid + {len(stress_scenes.INVALID)} "
+        f"invalid cases, each valid one under {settings} variant settings")

@@ -55,3 +55,45 @@ def test_invalid_input_is_a_one_line_error(name, case_dir, patched):
     errors = [l for l in (proc.stdout + proc.stderr).splitlines() if l.startswith("Error:")]
     assert len(errors) == 1 and message in errors[0], proc.stderr[-500:]
     assert not out.exists()
+
+
+def test_nan_from_a_blend_is_a_one_line_error(tmp_path, patched):
+    """Blender keeps NaN in a light's power: the exporter refuses it, naming the light."""
+    import os
+    import sys
+
+    from conftest import REPO
+    blend = tmp_path / "nan.blend"
+    make = ("import bpy, os\n"
+            f"bpy.ops.wm.open_mainfile(filepath={str(REPO / 'blend_files' / 'point.blend')!r})\n"
+            "for light in bpy.data.lights:\n    light.energy = float('nan')\n"
+            f"bpy.ops.wm.save_as_mainfile(filepath={str(blend)!r})\n"
+            "os._exit(0)\n")  # bpy 4.3 as a module can crash at interpreter exit
+    subprocess.run([sys.executable, "-c", make], check=True, capture_output=True, timeout=300)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "earlier.txt").write_text("kept")
+    proc = subprocess.run([sys.executable, str(REPO / "scripts" / "ab_render.py"), str(blend),
+                           "--samples", "1", "--seeds", "2", "--out", str(out)],
+                          capture_output=True, text=True, timeout=600,
+                          env=dict(os.environ, LTAB_BUILD_DIR=str(patched.parents[2])))
+    assert proc.returncode == 1
+    lines = [l for l in proc.stderr.splitlines() if "error" in l]
+    assert len(lines) == 1 and "is nan, not a finite number" in lines[0], proc.stderr[-800:]
+    assert (out / "earlier.txt").read_text() == "kept"
+
+
+def test_binary_that_crashes_mid_render(tmp_path, case_dir):
+    """A binary that dies mid-render (SIGSEGV after printing progress): a one-line RenderError,
+    and the finished image already at the output path is left as it was."""
+    fake = tmp_path / "cycles"
+    fake.write_text("#!/bin/sh\nprintf 'Progress 10.00   Sample 1/4\\n'\nkill -SEGV $$\n")
+    fake.chmod(0o755)
+    xml = stress_scenes.write_case(stress_scenes.VALID["point_size_0"], case_dir / "crash.xml")
+    out = tmp_path / "done.exr"
+    out.write_bytes(b"an earlier, finished image")
+    with pytest.raises(runner.RenderError, match="exited with status -11") as err:
+        runner.render(runner.RenderJob(xml, out, samples=4, binary=fake))
+    assert "\n" not in str(err.value)
+    assert out.read_bytes() == b"an earlier, finished image"
+    assert not list(tmp_path.glob(".ltab-*"))

@@ -39,6 +39,17 @@ class ExportResult:
     warnings: list[str] = field(default_factory=list)
 
 
+def _require_finite(what: str, attrs: dict[str, Any]) -> None:
+    """Blender holds NaN and inf in float properties (e.g. a light's power); the patched reader
+    refuses them too, but only the exporter can name the object."""
+    for key, value in attrs.items():
+        values = value if isinstance(value, (list, tuple)) else [value]
+        for v in values:
+            if isinstance(v, float) and not math.isfinite(v):
+                raise ValueError(f"{what}: {key} is {v}, not a finite number; numbers must be "
+                                 f"finite")
+
+
 def _rows(matrix: Any) -> list[list[float]]:
     return [[float(v) for v in row] for row in matrix]
 
@@ -187,6 +198,8 @@ class _Exporter:
         if link is not None and (link.receiver_collection or link.blocker_collection):
             self.warn(f"object '{ob.name}': light linking is not exported; it lights everything")
         tfm = _rows(inst.matrix_world)[:3]
+        _require_finite(f"light '{data.name}' of object '{ob.name}'",
+                        {**attrs, "matrix_world": [v for row in tfm for v in row]})
         with self.doc.state(shader=self.light_shader(data)):
             self.doc.light(ltype, tfm, **attrs)
         if kind == "area" and data.spread < math.pi - 1e-6:
