@@ -20,7 +20,7 @@ from typing import Any, Optional
 from . import camera as camera_mod
 from . import geometry, lights, settings
 from .shaders import Graph, ShaderGraphExporter, enum_name
-from .xml_writer import CyclesXML, write_text_atomic
+from .xml_writer import CyclesXML, unique_name, write_text_atomic
 
 _GEOMETRY_TYPES = {"MESH", "CURVE", "SURFACE", "FONT", "META"}
 _RAY_BITS = {"visible_camera": 1 << 0, "visible_transmission": 1 << 2,
@@ -111,13 +111,7 @@ class _Exporter:
 
     # -- shaders -----------------------------------------------------------------------------
     def _shader_name(self, prefix: str, name: str) -> str:
-        base = f"{prefix}/{name}"
-        result, i = base, 1
-        while result in self._shader_names:
-            i += 1
-            result = f"{base}.{i}"
-        self._shader_names.add(result)
-        return result
+        return unique_name(f"{prefix}/{name}", self._shader_names)
 
     def material(self, mat: Any) -> str:
         key = mat.as_pointer()

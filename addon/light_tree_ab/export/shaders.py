@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Optional, Union
 
 from .cycles_nodes import NODES
+from .xml_writer import unique_name
 
 # Blender node bl_idname → Cycles XML node type, or a function of the node for nodes that map to
 # different Cycles nodes by a setting (add_node() in blender/shader.cpp).
@@ -393,13 +394,7 @@ class ShaderGraphExporter:
 
     def _unique(self, wanted: str) -> str:
         # The reader splits "node socket" on whitespace: names must be one word.
-        base = re.sub(r"[^A-Za-z0-9_.-]", "_", wanted) or "node"
-        name, i = base, 1
-        while name in self._used:
-            i += 1
-            name = f"{base}.{i}"
-        self._used.add(name)
-        return name
+        return unique_name(re.sub(r"[^A-Za-z0-9_.-]", "_", wanted) or "node", self._used)
 
 
 def enum_name(owner: Any, prop: str, names: Optional[tuple], warn: Callable[[str], None]) -> Optional[str]:

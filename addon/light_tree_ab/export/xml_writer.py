@@ -175,6 +175,16 @@ class CyclesXML:
         write_text_atomic(path, self.tostring())
 
 
+def unique_name(base: str, used: set[str]) -> str:
+    """`base`, or `base.2`, `base.3`, … : the first not in `used` (which it is added to)."""
+    name, i = base, 1
+    while name in used:
+        i += 1
+        name = f"{base}.{i}"
+    used.add(name)
+    return name
+
+
 def write_text_atomic(path: str | os.PathLike, text: str) -> None:
     """Write to a temporary name in the same folder, then rename: never a half-written file."""
     path = os.fspath(path)
