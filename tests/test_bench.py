@@ -1,0 +1,127 @@
+"""scripts/bench.py --quick: the output files' structure, finite metrics, resume, bad input."""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+BENCH = REPO / "scripts" / "bench.py"
+TABLE_COLUMNS = ["scene", "variant", "spp", "relmse", "relmse_ci", "time_s", "time_ci",
+                 "efficiency", "efficiency_ci"]
+RATIO_COLUMNS = ["scene", "variant", "at_default_spp", "equal_time_relmse_ratio", "et_lo",
+                 "et_hi", "equal_error_time_ratio", "ee_lo", "ee_hi", "extrapolated"]
+
+
+def _bench(*args: str, timeout: float = 170) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(BENCH), *args], capture_output=True, text=True,
+                          timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory, patched, unpatched):
+    out = tmp_path_factory.mktemp("bench")
+    start = time.perf_counter()
+    proc = _bench("--quick", "--out", str(out / "run"), "--cache", str(out / "cache"))
+    elapsed = time.perf_counter() - start
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return out / "run", elapsed
+
+
+def _rows(path: Path) -> tuple[list[str], list[dict]]:
+    with open(path, newline="") as f:
+        r = csv.DictReader(f)
+        return list(r.fieldnames or []), list(r)
+
+
+def test_quick_runs_in_time(quick):
+    _, elapsed = quick
+    assert elapsed < 180, f"--quick took {elapsed:.0f} s"
+
+
+def test_tables_and_plots(quick):
+    out, _ = quick
+    results = json.loads((out / "results.json").read_text())
+    scenes = list(results["scenes"])
+    assert len(scenes) >= 2
+    assert any(s.endswith(".blend") for s in scenes)
+
+    fields, rows = _rows(out / "table.csv")
+    assert fields == TABLE_COLUMNS
+    ladder = results["settings"]["ladder"]
+    assert len(ladder) == 2
+    for scene in scenes:
+        mine = [r for r in rows if r["scene"] == scene]
+        variants = {r["variant"] for r in mine}
+        assert "default" in variants and len(variants) >= 2, (scene, variants)
+        if scene.endswith(".blend"):
+            assert "stock bpy 4.3.0" in variants
+        for v in variants:
+            assert sorted(int(r["spp"]) for r in mine if r["variant"] == v) == ladder
+    for r in rows:
+        for key in TABLE_COLUMNS[3:]:
+            assert math.isfinite(float(r[key])), (r, key)
+        assert float(r["relmse"]) > 0 and float(r["time_s"]) > 0
+    # More samples, less error: the default's relMSE falls along the ladder (4 -> 16 spp
+    # divides it by about 4; a broken reference or mismatched pixels would not).
+    for scene in scenes:
+        e = [float(r["relmse"]) for r in rows if r["scene"] == scene and r["variant"] == "default"]
+        assert e[-1] < 0.6 * e[0], (scene, e)
+
+    fields, ratios = _rows(out / "ratios.csv")
+    assert fields == RATIO_COLUMNS
+    assert ratios
+    for r in ratios:
+        for key in RATIO_COLUMNS[3:9]:
+            assert math.isfinite(float(r[key])) and float(r[key]) > 0, (r, key)
+        assert float(r["et_lo"]) <= float(r["et_hi"]) and float(r["ee_lo"]) <= float(r["ee_hi"])
+
+    md = (out / "table.md").read_text()
+    assert "| scene | variant | spp | relMSE | time (s) | efficiency 1/(relMSE·s) |" in md
+    assert "| scene | variant | at default spp | equal-time relMSE ratio | " \
+           "equal-error time ratio |" in md
+    assert md.count("\n| ") >= len(rows) + len(ratios)
+
+    pngs = sorted(out.glob("convergence-*.png"))
+    assert len(pngs) == len(scenes)
+    for p in pngs:
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
+    assert not list(out.glob("**/.tmp-*")) and not list(out.glob(".bench-*"))
+
+
+def test_resume_skips_finished_cells(quick, tmp_path):
+    out, elapsed = quick
+    cells = sorted((out / "cells").glob("*/*.json"))
+    assert cells
+    before = {p: p.stat().st_mtime_ns for p in cells}
+    victim = cells[0]
+    victim.unlink()
+    proc = _bench("--quick", "--out", str(out), "--cache", str(out.parent / "cache"))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert victim.exists()      # the missing cell was rendered again …
+    for p, mtime in before.items():
+        if p != victim:         # … and every other one was skipped
+            assert p.stat().st_mtime_ns == mtime, p
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--scenes", "nope"], ["unknown scene 'nope'", "figure1"]),
+    (["--variants", "light_tree_energy=exakt"], ["exakt", "unscaled, scaled, exact"]),
+    (["--samples", "16,4"], ["--samples", "increasing"]),
+    (["--seeds", "1"], ["--seeds", "at least 2"]),
+    (["--scenes", "missing.blend"], ["not found", "missing.blend"]),
+])
+def test_bad_input(args, words, tmp_path):
+    proc = _bench("--quick", "--out", str(tmp_path / "o"), *args, timeout=60)
+    assert proc.returncode == 1
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("bench: error:"), proc.stderr
+    for w in words:
+        assert w in lines[0], (w, lines[0])
+    assert not (tmp_path / "o").exists()
