@@ -58,3 +58,9 @@ bench-overhead: build venv
 
 clean:
 	rm -rf $(BUILD_DIR) results
+
+# The convergence benchmark (scripts/bench.py): every scene × variant × samples ladder × seeds,
+# results/bench/<UTC date>/ (resumable; BENCH_ARGS=--quick for a minute's run).
+.PHONY: bench
+bench: build venv
+	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/bench.py $(BENCH_ARGS)

@@ -18,7 +18,7 @@ interpolated in log-log between ladder points, 95 % bootstrap intervals over see
 convergence-<scene>.png (relMSE against time, log-log, one line per variant), results.json.
 
     python scripts/bench.py [--quick] [--scenes figure1,blend_files/point.blend]
-        [--variants light_tree_energy=scaled,exact] [--samples 4,16,64,256] [--seeds 4]
+        [--variants light_tree_energy=scaled,exact] [--samples 4,16,64,256] [--seeds 3]
         [--reference-samples 2048] [--width 160 --height 128] [--out DIR]
 """
 from __future__ import annotations
@@ -61,6 +61,10 @@ FULL_SCENES = ",".join(list(builtin_scenes.SCENES) + list(EXTRA_SCENES)
                        + [f"blend_files/{p.name}" for p in sorted((REPO / "blend_files").glob(
                            "*.blend"))])
 BOOTSTRAP = 1000
+# A ratio is reported where its target (the default's time or error at a ladder point) lies
+# inside the variant's ladder or at most this factor beyond its ends; further out a log-log
+# extrapolation says nothing (e.g. stock bpy's fixed per-render overhead at small sizes).
+MAX_EXTRAPOLATION = 1.5
 
 
 class BenchError(Exception):
@@ -149,31 +153,33 @@ def prepare_scene(token: str, folder: Path, width: int, height: int) -> Scene:
 
 
 # -- statistics ------------------------------------------------------------------------------
-def loglog_interp(x: float, xs, ys) -> tuple[float, bool]:
+def loglog_interp(x: float, xs, ys) -> tuple[float, float]:
     """y at x on the piecewise-linear curve through (log xs, log ys), extrapolated along the
-    end segments; returns (y, extrapolated)."""
+    end segments; returns (y, how far x lies outside xs as a factor, 1 inside)."""
     lx, ly = np.log(np.asarray(xs, float)), np.log(np.asarray(ys, float))
     order = np.argsort(lx)
     lx, ly = lx[order], ly[order]
     t = math.log(x)
+    outside = math.exp(max(lx[0] - t, t - lx[-1], 0.0))
     if len(lx) == 1:
-        return float(ys[0]), t != lx[0]
+        return float(ys[0]), outside
     if t < lx[0] or t > lx[-1]:
         i = 0 if t < lx[0] else len(lx) - 2
         if lx[i + 1] == lx[i]:
-            return float(math.exp(ly[i])), True
+            return float(math.exp(ly[i])), outside
         slope = (ly[i + 1] - ly[i]) / (lx[i + 1] - lx[i])
-        return float(math.exp(ly[i] + slope * (t - lx[i]))), True
-    return float(math.exp(np.interp(t, lx, ly))), False
+        return float(math.exp(ly[i] + slope * (t - lx[i]))), outside
+    return float(math.exp(np.interp(t, lx, ly))), outside
 
 
-def ratios_at(err_d, tim_d, err_v, tim_v, k: int) -> tuple[float, float, bool]:
+def ratios_at(err_d, tim_d, err_v, tim_v, k: int) -> tuple[float, float, float, float]:
     """At the default's ladder point k: the variant's relMSE at the default's time over the
     default's relMSE (equal time), and the variant's time to the default's relMSE over the
-    default's time (equal error)."""
+    default's time (equal error); with how far each target lies outside the variant's
+    ladder (a factor, 1 inside)."""
     e_v, x1 = loglog_interp(tim_d[k], tim_v, err_v)
     t_v, x2 = loglog_interp(err_d[k], err_v, tim_v)
-    return e_v / err_d[k], t_v / tim_d[k], x1 or x2
+    return e_v / err_d[k], t_v / tim_d[k], x1, x2
 
 
 def bootstrap_ratios(E_d, T_d, E_v, T_v, k: int, rng) -> tuple[list, list]:
@@ -183,7 +189,7 @@ def bootstrap_ratios(E_d, T_d, E_v, T_v, k: int, rng) -> tuple[list, list]:
     et, ee = [], []
     for _ in range(BOOTSTRAP):
         idx = rng.integers(0, n, n)
-        a, b, _x = ratios_at(E_d[:, idx].mean(1), T_d[:, idx].mean(1), E_v[:, idx].mean(1),
+        a, b, _x1, _x2 = ratios_at(E_d[:, idx].mean(1), T_d[:, idx].mean(1), E_v[:, idx].mean(1),
                              T_v[:, idx].mean(1), k)
         et.append(a)
         ee.append(b)
@@ -214,8 +220,11 @@ def parse(argv: list[str]) -> argparse.Namespace:
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--cache", type=Path, default=REPO / "results" / "references",
                     help="reference cache folder")
+    ap.add_argument("--build-time", action="store_true",
+                    help="instead: light-tree build time against emitter count (--emitters "
+                         "1000,10000,100000, --repeats 3, --out; writes build_time.md/csv/png)")
     args = ap.parse_args(argv)
-    q = QUICK if args.quick else {"scenes": FULL_SCENES, "samples": "4,16,64,256", "seeds": 4,
+    q = QUICK if args.quick else {"scenes": FULL_SCENES, "samples": "4,16,64,256", "seeds": 3,
                                   "reference_samples": 2048, "width": 160, "height": 128}
     for key, value in q.items():
         if getattr(args, key) is None:
@@ -392,13 +401,18 @@ def write_outputs(out: Path, args, scenes, data, skipped) -> None:
             if lab == DEFAULT:
                 continue
             for k, spp in enumerate(args.ladder):
-                et, ee, extrap = ratios_at(E_d.mean(1), T_d.mean(1), me, mt, k)
+                et, ee, x1, x2 = ratios_at(E_d.mean(1), T_d.mean(1), me, mt, k)
                 et_ci, ee_ci = bootstrap_ratios(E_d, T_d, E, T, k, rng)
-                ratio_rows.append({"scene": sc.name, "variant": lab, "at_default_spp": spp,
-                                   "equal_time_relmse_ratio": et, "et_lo": et_ci[0],
-                                   "et_hi": et_ci[1], "equal_error_time_ratio": ee,
-                                   "ee_lo": ee_ci[0], "ee_hi": ee_ci[1],
-                                   "extrapolated": int(extrap)})
+                row = {"scene": sc.name, "variant": lab, "at_default_spp": spp,
+                       "equal_time_relmse_ratio": et, "et_lo": et_ci[0], "et_hi": et_ci[1],
+                       "equal_error_time_ratio": ee, "ee_lo": ee_ci[0], "ee_hi": ee_ci[1],
+                       "extrapolated": int(max(x1, x2) > 1.0)}
+                # Too far outside the variant's ladder: no number (empty in the CSV).
+                if x1 > MAX_EXTRAPOLATION:
+                    row.update(equal_time_relmse_ratio="", et_lo="", et_hi="")
+                if x2 > MAX_EXTRAPOLATION:
+                    row.update(equal_error_time_ratio="", ee_lo="", ee_hi="")
+                ratio_rows.append(row)
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("render time (s)")
@@ -426,15 +440,19 @@ def write_outputs(out: Path, args, scenes, data, skipped) -> None:
                   f"{r['efficiency']:.4g} ± {r['efficiency_ci']:.2g} |")
     md += ["", "Against the default at each of its ladder points (log-log interpolation between "
            "ladder points; [95 % bootstrap interval over seeds, paired]; * = extrapolated past "
-           "the variant's ladder). Equal-time relMSE ratio < 1 and equal-error time ratio < 1 "
-           "favour the variant.", "",
+           f"the variant's ladder, by at most {MAX_EXTRAPOLATION}×, beyond which no number: "
+           "'outside'). Equal-time relMSE ratio < 1 and equal-error time ratio < 1 favour the "
+           "variant.", "",
            "| scene | variant | at default spp | equal-time relMSE ratio | "
            "equal-error time ratio |", "|---|---|---|---|---|"]
     for r in ratio_rows:
         star = "*" if r["extrapolated"] else ""
-        md.append(f"| {r['scene']} | {r['variant']} | {r['at_default_spp']}{star} | "
-                  f"{r['equal_time_relmse_ratio']:.3f} [{r['et_lo']:.3f}, {r['et_hi']:.3f}] | "
-                  f"{r['equal_error_time_ratio']:.3f} [{r['ee_lo']:.3f}, {r['ee_hi']:.3f}] |")
+        et = ("outside" if r["et_lo"] == "" else f"{r['equal_time_relmse_ratio']:.3f} "
+              f"[{r['et_lo']:.3f}, {r['et_hi']:.3f}]")
+        ee = ("outside" if r["ee_lo"] == "" else f"{r['equal_error_time_ratio']:.3f} "
+              f"[{r['ee_lo']:.3f}, {r['ee_hi']:.3f}]")
+        md.append(f"| {r['scene']} | {r['variant']} | {r['at_default_spp']}{star} | {et} | "
+                  f"{ee} |")
     if skipped:
         md += ["", "Not rendered (the toggle rescales no emitter of the scene, so the render is "
                "bit-identical to the default): " + "; ".join(f"{s} {v}" for s, v in skipped)]
@@ -472,12 +490,155 @@ def _write_bytes_atomic(path: Path, data: bytes) -> None:
         raise
 
 
+# -- light-tree build time against emitter count --------------------------------------------
+def build_time_scene(n: int, emissive: bool, path: Path) -> Path:
+    """n separate emissive triangles in a grid facing a floor, 8×8 camera; with `emissive`
+    off, the same triangles with a diffuse shader (no light at all)."""
+    from light_tree_ab.export.xml_writer import CyclesXML, camera_look_at
+    doc = CyclesXML()
+    doc.element("integrator", max_bounce=0, use_adaptive_sampling=False)
+    with doc.transform(camera_look_at((0.0, -6.0, 2.0), (0.0, 0.0, 1.0))):
+        doc.element("camera", type="perspective", fov=math.radians(50.0), width=8, height=8,
+                    nearclip=0.1, farclip=100.0)
+    doc.shader("floor", [("diffuse_bsdf", "d", {"color": (0.6, 0.6, 0.6)})],
+               [("d bsdf", "output surface")])
+    if emissive:
+        doc.shader("tris", [("emission", "e", {"color": (1.0, 0.9, 0.8), "strength": 2.0})],
+                   [("e emission", "output surface")])
+    else:
+        doc.shader("tris", [("diffuse_bsdf", "d", {"color": (0.8, 0.8, 0.8)})],
+                   [("d bsdf", "output surface")])
+    with doc.state(shader="floor", interpolation="flat"):
+        doc.mesh([(-5, -5, 0), (5, -5, 0), (5, 5, 0), (-5, 5, 0)], [(0, 1, 2, 3)])
+    m = math.ceil(math.sqrt(n))
+    i = np.arange(n)
+    cx, cy = (i % m) / m * 6.0 - 3.0, (i // m) / m * 6.0 - 3.0
+    d = 4.0 / m
+    # Triangles of varied size and tilt, facing down: distinct emitters, varied energies.
+    sz = d * (0.3 + 0.6 * ((i * 2654435761) % 1000) / 1000.0)
+    tilt = 0.3 * sz * np.sin(i * 0.7)
+    z = np.full(n, 3.0)
+    P = np.stack([np.stack([cx, cy, z + tilt], 1), np.stack([cx, cy + sz, z], 1),
+                  np.stack([cx + sz, cy, z - tilt], 1)], 1).reshape(-1, 3)
+    faces = np.arange(3 * n).reshape(n, 3)
+    with doc.state(shader="tris", interpolation="flat"):
+        doc.mesh(np.round(P, 6).tolist(), faces.tolist())
+    path.parent.mkdir(parents=True, exist_ok=True)
+    doc.write(path)
+    return path
+
+
+def run_build_time(argv: list[str]) -> Path:
+    from tqdm import tqdm
+
+    class Parser(argparse.ArgumentParser):
+        def error(self, message: str):
+            raise BenchError(message)
+
+    ap = Parser(prog="bench.py --build-time")
+    ap.add_argument("--build-time", action="store_true")
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--emitters", default=None, help="emissive triangle counts, e.g. 1000,10000")
+    ap.add_argument("--repeats", type=int, default=None)
+    ap.add_argument("--out", type=Path, default=None)
+    args = ap.parse_args(argv)
+    args.emitters = args.emitters or ("1000,10000" if args.quick else "1000,10000,100000")
+    args.repeats = args.repeats or (2 if args.quick else 3)
+    try:
+        counts = [int(c) for c in args.emitters.split(",")]
+    except ValueError:
+        raise BenchError(f"--emitters must be comma-separated integers, got '{args.emitters}'")
+    if min(counts) < 1 or max(counts) > 10**7:
+        raise BenchError("--emitters must be between 1 and 10^7")
+    if args.repeats < 1:
+        raise BenchError("--repeats must be at least 1")
+    binary = runner.check_binary(runner.default_binary())
+    ref_binary = runner.check_binary(runner.default_binary("unpatched"))
+    stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d")
+    out = args.out or REPO / "results" / "bench" / f"{stamp}-build-time"
+    out.mkdir(parents=True, exist_ok=True)
+    settings = [(f"light_tree_energy={v}" if v != "scaled" else "default (scaled)", binary,
+                 {"light_tree_energy": v} if v != "scaled" else {})
+                for v in ("scaled", "unscaled", "exact")] + [("unpatched", ref_binary, {})]
+    rows = []
+    bar = tqdm(total=len(counts) * len(settings) * 2 * args.repeats, desc="build time",
+               unit="render", file=sys.stderr, dynamic_ncols=True)
+    with tempfile.TemporaryDirectory(prefix=".bench-", dir=out) as tmp:
+        for n in counts:
+            on = build_time_scene(n, True, Path(tmp) / f"on-{n}.xml")
+            off = build_time_scene(n, False, Path(tmp) / f"off-{n}.xml")
+            walls = {lab: {"on": [], "off": [], "rt_on": [], "rt_off": []}
+                     for lab, _b, _v in settings}
+            for r in range(args.repeats):
+                order = settings if r % 2 == 0 else settings[::-1]
+                for lab, b, var in order:
+                    for which, xml in (("on", on), ("off", off)):
+                        res = runner.render(runner.RenderJob(xml, Path(tmp) / "o.exr", 1, 1,
+                                                             var, binary=b))
+                        walls[lab][which].append(res.wall_time)
+                        if res.render_time is not None:
+                            walls[lab]["rt_" + which].append(res.render_time)
+                        bar.update(1)
+            for lab, _b, _v in settings:
+                w = walls[lab]
+                diff = [a - b for a, b in zip(w["on"], w["off"])]
+                rt = ([a - b for a, b in zip(w["rt_on"], w["rt_off"])] if w["rt_on"]
+                      else [])
+                rows.append({"emitters": n, "variant": lab,
+                             "wall_on_s": float(np.median(w["on"])),
+                             "wall_off_s": float(np.median(w["off"])),
+                             "build_s": float(np.median(diff)),
+                             "build_min_s": float(min(diff)), "build_max_s": float(max(diff)),
+                             "render_time_diff_s": float(np.median(rt)) if rt else math.nan})
+    bar.close()
+    md = [f"Light-tree build: whole-process wall time of a 1-sample 8x8 render with N emissive "
+          f"triangles minus the same scene with a diffuse shader instead (median of "
+          f"{args.repeats} paired runs, [min, max] of the differences); the last column is the "
+          f"same difference of the 'Render time' the patched binary prints\n",
+          "| emitters | variant | wall, emissive (s) | wall, diffuse (s) | build (s) [min, max] "
+          "| render-time diff (s) |", "|---|---|---|---|---|---|"]
+    for r in rows:
+        rt = "n/a" if math.isnan(r["render_time_diff_s"]) else f"{r['render_time_diff_s']:.4f}"
+        md.append(f"| {r['emitters']} | {r['variant']} | {r['wall_on_s']:.3f} | "
+                  f"{r['wall_off_s']:.3f} | {r['build_s']:.4f} [{r['build_min_s']:.4f}, "
+                  f"{r['build_max_s']:.4f}] | {rt} |")
+    write_text_atomic(out / "build_time.md", "\n".join(md) + "\n")
+    _write_csv(out / "build_time.csv", rows)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.8), dpi=100)
+    for lab, _b, _v in settings:
+        mine = [r for r in rows if r["variant"] == lab]
+        x = [r["emitters"] for r in mine]
+        y = [max(r["build_s"], 1e-4) for r in mine]
+        lo = [y_ - max(r["build_min_s"], 1e-4) for y_, r in zip(y, mine)]
+        hi = [max(r["build_max_s"], 1e-4) - y_ for y_, r in zip(y, mine)]
+        ax.errorbar(x, y, yerr=[np.maximum(lo, 0), np.maximum(hi, 0)], marker="o", capsize=2,
+                    label=lab, linestyle="--" if lab == "unpatched" else "-")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("emissive triangles")
+    ax.set_ylabel("wall time, emissive minus diffuse (s)")
+    ax.set_title("light-tree build time against emitter count (a difference <= 0, i.e. "
+                 "below the noise, is drawn at 1e-4 s)", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    _write_bytes_atomic(out / "build_time.png", buf.getvalue())
+    print("\n".join(md))
+    return out
+
+
 def main(argv: list[str]) -> int:
     if argv[:1] == ["--blend-worker"]:
         return _blend_worker(argv[1:])
     start = time.perf_counter()
     try:
-        out = run(parse(argv))
+        out = run_build_time(argv) if "--build-time" in argv else run(parse(argv))
     except (BenchError, runner.RenderError, OSError, ValueError) as e:
         print(f"bench: error: {str(e).strip().splitlines()[-1] if str(e).strip() else e}",
               file=sys.stderr)

@@ -76,11 +76,20 @@ def test_tables_and_plots(quick):
 
     fields, ratios = _rows(out / "ratios.csv")
     assert fields == RATIO_COLUMNS
-    assert ratios
+    # Every non-default line of every scene at every ladder point; a ratio is left empty only
+    # where its target lies too far outside the line's ladder, and most are not.
+    lines = {(r["scene"], r["variant"]) for r in rows if r["variant"] != "default"}
+    assert len(ratios) == len(lines) * len(ladder)
+    reported = 0
     for r in ratios:
-        for key in RATIO_COLUMNS[3:9]:
-            assert math.isfinite(float(r[key])) and float(r[key]) > 0, (r, key)
-        assert float(r["et_lo"]) <= float(r["et_hi"]) and float(r["ee_lo"]) <= float(r["ee_hi"])
+        for group in (RATIO_COLUMNS[3:6], RATIO_COLUMNS[6:9]):
+            if all(r[k] == "" for k in group):
+                continue
+            reported += 1
+            for key in group:
+                assert math.isfinite(float(r[key])) and float(r[key]) > 0, (r, key)
+            assert float(r[group[1]]) <= float(r[group[2]]), r
+    assert reported >= len(ratios), (reported, len(ratios))
 
     md = (out / "table.md").read_text()
     assert "| scene | variant | spp | relMSE | time (s) | efficiency 1/(relMSE·s) |" in md
@@ -125,3 +134,39 @@ def test_bad_input(args, words, tmp_path):
     for w in words:
         assert w in lines[0], (w, lines[0])
     assert not (tmp_path / "o").exists()
+
+
+def test_bench_scenes_render(tmp_path, patched):
+    """The suite's extra scenes: valid XML for the patched build, finite, lit; the emissive
+    mesh has at least 10^4 triangles and the world map is written next to its scene."""
+    from light_tree_ab import bench_scenes, compare, runner
+    import numpy as np
+    for name in bench_scenes.SCENES:
+        xml = bench_scenes.write_scene(name, tmp_path / name / "scene.xml", 32, 24)
+        res = runner.render(runner.RenderJob(xml, tmp_path / name / "o.exr", 2, 1,
+                                             binary=patched))
+        img = compare.read_rgb(res.output)
+        assert img.shape[:2] == (24, 32) and np.isfinite(img).all() and img.mean() > 1e-3, name
+    import xml.etree.ElementTree as ET
+    meshes = ET.parse(tmp_path / "textured_mesh" / "scene.xml").getroot().iter("mesh")
+    assert max(sum(int(n) - 2 for n in m.get("nverts").split()) for m in meshes) >= 10_000
+    assert (tmp_path / "sun_env" / "sun_env_hdr.exr").is_file()
+    lights = ET.parse(tmp_path / "many_points" / "scene.xml").getroot().iter("light")
+    assert sum(l.get("light_type") == "point" for l in lights) == 1000
+
+
+def test_build_time_quick(tmp_path, patched, unpatched):
+    proc = _bench("--build-time", "--emitters", "100,2000", "--repeats", "1", "--out",
+                  str(tmp_path), timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    fields, rows = _rows(tmp_path / "build_time.csv")
+    assert fields[:3] == ["emitters", "variant", "wall_on_s"]
+    assert {r["variant"] for r in rows} == {"default (scaled)", "light_tree_energy=unscaled",
+                                           "light_tree_energy=exact", "unpatched"}
+    assert sorted({int(r["emitters"]) for r in rows}) == [100, 2000]
+    for r in rows:
+        for key in ("wall_on_s", "wall_off_s", "build_s", "build_min_s", "build_max_s"):
+            assert math.isfinite(float(r[key])), (r, key)
+        assert float(r["wall_on_s"]) > 0 and float(r["wall_off_s"]) > 0
+    assert (tmp_path / "build_time.png").read_bytes()[:4] == b"\x89PNG"
+    assert "| emitters | variant |" in (tmp_path / "build_time.md").read_text()

@@ -72,7 +72,8 @@ def markdown(data: dict, png_name: str) -> str:
                      f"{_fmt(v['equal_error_time_ratio'], 3)} |")
     lines += ["", "Ratios are against the default row and assume relMSE ∝ 1/time (Monte Carlo): "
               "below 1 the variant is better. Render time is what the patched binary prints "
-              "(device update and path tracing, no scene loading), mean over seeds.", ""]
+              "(path tracing: the session skips scene loading, device updates and the light "
+              "tree build), mean over seeds.", ""]
     if data["not_rendered"]:
         lines += ["## Not rendered", ""]
         lines += [f"- `{s['socket']}={s['value']}`: {s['reason']}, so the toggle cannot change "
