@@ -43,7 +43,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 
 from light_tree_ab import builtin_scenes, compare, runner, variants  # noqa: E402
-from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
+from light_tree_ab.export.xml_writer import write_bytes_atomic, write_text_atomic  # noqa: E402
 
 try:  # the suite's extra scenes (optional module)
     from light_tree_ab import bench_scenes  # noqa: E402
@@ -422,11 +422,7 @@ def write_outputs(out: Path, args, scenes, data, skipped) -> None:
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
         fig.tight_layout()
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png")
-        plt.close(fig)
-        _write_bytes_atomic(out / f"convergence-{Path(sc.name).stem}{'-blend' if sc.blend else ''}.png",
-                            buf.getvalue())
+        _save_png(fig, out / f"convergence-{Path(sc.name).stem}{'-blend' if sc.blend else ''}.png")
 
     header = (f"bench.py: {args.width}x{args.height} (a .blend: the largest percentage of its "
               f"resolution that fits), {args.seeds} seeds, ladder {','.join(map(str, args.ladder))} "
@@ -478,16 +474,13 @@ def _write_csv(path: Path, rows: list[dict], fields: list[str] | None = None) ->
     write_text_atomic(path, buf.getvalue())
 
 
-def _write_bytes_atomic(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+def _save_png(fig, path: Path) -> None:
+    """Render a matplotlib figure and write it atomically; the figure is closed."""
+    import matplotlib.pyplot as plt
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    write_bytes_atomic(path, buf.getvalue())
 
 
 # -- light-tree build time against emitter count --------------------------------------------
@@ -625,10 +618,7 @@ def run_build_time(argv: list[str]) -> Path:
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    plt.close(fig)
-    _write_bytes_atomic(out / "build_time.png", buf.getvalue())
+    _save_png(fig, out / "build_time.png")
     print("\n".join(md))
     return out
 

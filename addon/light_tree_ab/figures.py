@@ -1,14 +1,14 @@
 """Side-by-side pictures of variant renders with false-colour error maps (matplotlib, Agg)."""
 from __future__ import annotations
 
-import os
-import tempfile
+import io
 from pathlib import Path
 from typing import Optional, Sequence
 
 import numpy as np
 
 from . import compare
+from .export.xml_writer import write_bytes_atomic
 
 
 def side_by_side(path: Path, images: Sequence[tuple[str, np.ndarray]],
@@ -46,13 +46,10 @@ def side_by_side(path: Path, images: Sequence[tuple[str, np.ndarray]],
         fig.colorbar(im, ax=list(axes[1]), shrink=0.8, fraction=0.02)
     if title:
         fig.suptitle(title, fontsize=9)
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".png", dir=path.parent)
-    os.close(fd)
+    buf = io.BytesIO()
     try:
-        fig.savefig(tmp, dpi=110)
-        os.replace(tmp, path)
+        fig.savefig(buf, format="png", dpi=110)
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    write_bytes_atomic(path, buf.getvalue())
     return path

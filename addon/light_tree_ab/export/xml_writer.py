@@ -187,12 +187,17 @@ def unique_name(base: str, used: set[str]) -> str:
 
 def write_text_atomic(path: str | os.PathLike, text: str) -> None:
     """Write to a temporary name in the same folder, then rename: never a half-written file."""
+    write_bytes_atomic(path, text.encode())
+
+
+def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> None:
+    """The same for bytes (pictures)."""
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
     try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
