@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import os
 import re
-import shutil
 import subprocess
 import tempfile
 import time
@@ -175,7 +174,3 @@ def allowed_values(socket: str, binary: os.PathLike | str | None = None) -> list
     if proc.returncode == 0 or not m:
         raise RenderError(f"{binary} does not reject an invalid {socket}; is it the patched build?")
     return [v.strip() for v in m.group(1).split(",")]
-
-
-def which_oiiotool() -> Optional[str]:
-    return shutil.which("oiiotool")
