@@ -57,9 +57,10 @@ STOCK = "stock bpy 4.3.0"
 DEFAULT = "default"
 QUICK = {"scenes": "narrow_spread,sun_sky,blend_files/point.blend", "samples": "4,16",
          "seeds": 2, "reference_samples": 128, "width": 48, "height": 36}
-FULL_SCENES = ",".join(list(builtin_scenes.SCENES) + list(EXTRA_SCENES)
-                       + [f"blend_files/{p.name}" for p in sorted((REPO / "blend_files").glob(
-                           "*.blend"))])
+# The default run: the .blend suite of blend_files/ (made by scripts/make_scenes.py). The
+# built-in XML scenes (builtin_scenes, bench_scenes) are there by name for --scenes.
+FULL_SCENES = ",".join(f"blend_files/{p.name}" for p in sorted((REPO / "blend_files").glob(
+    "*.blend")))
 BOOTSTRAP = 1000
 # A ratio is reported where its target (the default's time or error at a ladder point) lies
 # inside the variant's ladder or at most this factor beyond its ends; further out a log-log

@@ -5,10 +5,16 @@
     blender -b -P scripts/make_scenes.py -- [--out blend_files] [NAME ...]
 
 Every scene shares one room (floor, back wall, three blocks with Principled, Diffuse, Glossy,
-Mix/Add Shader and a UV-mapped checker material) and differs in its lights: one scene per light
-type, an emissive-mesh scene, a textured world (a packed equirectangular image) and the design
-note's Figure-1-like mix of all of them. Render settings are the A/B's: Cycles on the CPU, fixed
-sample counts (no adaptive sampling, no denoising), small resolution.
+Mix/Add Shader and a UV-mapped checker material) and differs in its lights. The first seven
+cover one light type each (`point`, `spot`, `area`, `sun`, `mesh_light`, `world_texture`) and the
+design note's Figure-1-like mix of all of them (`figure1`); the benchmark suite's scenes
+(`scripts/bench.py`'s default run) add what stresses the tree: `points1000`, `mesh_dense`
+(26 624 emissive triangles, one mesh textured), `spot_array`, `narrow_spread`, `sun_env` (an
+HDR-like world with bright regions near the horizon and the zenith), `instanced` (scaled and
+instanced lights) and `interior` (sky through a portal window and lamps). Each scene function's
+docstring says what it stresses. Deterministic: closed-form patterns, no random numbers.
+Render settings are the A/B's: Cycles on the CPU, fixed sample counts (no adaptive sampling,
+no denoising), small resolution.
 """
 from __future__ import annotations
 
@@ -313,6 +319,234 @@ def s_figure1() -> None:
           emission("Panel.hot", 6500.0, 60.0))
 
 
+# -- the benchmark suite's scenes (issue 5): each stresses one part of the light tree --------
+def _aim(ob: bpy.types.Object, target) -> None:
+    """Point the light's −Z axis at `target` (Blender lights shine along −Z)."""
+    from mathutils import Vector
+    ob.rotation_euler = (Vector(target) - ob.location).to_track_quat("-Z", "Y").to_euler()
+
+
+def _hash01(n: int, mod: int = 1009) -> float:
+    """A deterministic spread in [0, 1) (Knuth's multiplicative hash), no random numbers."""
+    return (n * 2654435761 % mod) / mod
+
+
+def s_points1000() -> None:
+    """1000 small point lights in a 10×10×10 lattice above the room and a dim sun: a deep tree
+    of point clusters (the realignment's case, and `unscaled` against a sun)."""
+    for i in range(10):
+        for j in range(10):
+            for k in range(10):
+                h = _hash01(i * 100 + j * 10 + k)
+                light(f"P.{i}{j}{k}", "POINT", (-4.5 + i, -4.0 + 0.7 * j, 1.2 + 0.35 * k),
+                      energy=1.0, color=(0.2 + 1.6 * h, 0.2 + 1.2 * (1 - h), 0.3 + 0.8 * h * h),
+                      shadow_soft_size=0.03)
+    light("Sun.fill", "SUN", (0, 0, 6), (0.7, 0.0, 2.2), energy=0.2, angle=math.radians(5.0))
+
+
+def _grid_mesh(name: str, n: int, point: Callable[[np.ndarray, np.ndarray], np.ndarray],
+               mat: bpy.types.Material) -> bpy.types.Object:
+    """An n×n-vertex grid ((n−1)² quads, 2(n−1)² triangles) through point(u, v), with UVs."""
+    u = np.linspace(0.0, 1.0, n)
+    gu, gv = np.meshgrid(u, u)
+    verts = point(gu, gv).reshape(-1, 3)
+    idx = np.arange(n * n).reshape(n, n)
+    quads = np.stack([idx[:-1, :-1], idx[:-1, 1:], idx[1:, 1:], idx[1:, :-1]], -1).reshape(-1, 4)
+    me = bpy.data.meshes.new(name)
+    me.from_pydata(verts.tolist(), [], quads.tolist())
+    uv = me.uv_layers.new(name="UVMap")
+    uvs = np.stack([gu, gv], -1).reshape(-1, 2)[quads.ravel()]
+    uv.data.foreach_set("uv", uvs.astype(np.float32).ravel())
+    me.materials.append(mat)
+    return _link(bpy.data.objects.new(name, me))
+
+
+def textured_emission(name: str, strength: float) -> bpy.types.Material:
+    """Emission whose colour is a Checker texture (warm cells and nearly black ones): the tree
+    sees only the shader-wide emission estimate, not the texture."""
+    mat, tree = _material(name)
+    coord = tree.nodes.new("ShaderNodeTexCoord")
+    tex = tree.nodes.new("ShaderNodeTexChecker")
+    tex.inputs["Color1"].default_value = (1.0, 0.85, 0.6, 1.0)
+    tex.inputs["Color2"].default_value = (0.01, 0.01, 0.02, 1.0)
+    tex.inputs["Scale"].default_value = 6.0
+    em = tree.nodes.new("ShaderNodeEmission")
+    em.inputs["Strength"].default_value = strength
+    tree.links.new(coord.outputs["UV"], tex.inputs["Vector"])
+    tree.links.new(tex.outputs["Color"], em.inputs["Color"])
+    tree.links.new(em.outputs["Emission"], tree.nodes["Output"].inputs["Surface"])
+    return mat
+
+
+def s_mesh_dense() -> None:
+    """Mesh lights with many triangles: a curved panel of 72×72 quads (10 368 triangles) with a
+    checker-textured emission, a glowing sphere of 128×64 faces (16 256 triangles) with a plain
+    one, and a point light: 26 624 emissive triangles in the tree."""
+    def panel(gu, gv):
+        ang = gv * (math.pi / 2)     # a quarter cylinder above the back, facing floor and camera
+        return np.stack([-3.0 + 6.0 * gu, 2.8 - 1.5 * np.sin(ang),
+                         4.5 - 1.5 * (1 - np.cos(ang))], -1)
+    _grid_mesh("Panel.checker", 73, panel, textured_emission("Panel.checker", 6.0))
+    me = bpy.data.meshes.new("Glow")
+    import bmesh
+    bm = bmesh.new()
+    bmesh.ops.create_uvsphere(bm, u_segments=128, v_segments=64, radius=0.35)
+    bm.to_mesh(me)
+    bm.free()
+    me.materials.append(emission("Glow", 4500.0, 3.0))
+    ob = _link(bpy.data.objects.new("Glow", me))
+    ob.location = (1.0, -1.2, 0.35)
+    light("Point.fill", "POINT", (-2.5, -2.0, 2.0), energy=20.0, shadow_soft_size=0.1)
+
+
+def s_spot_array() -> None:
+    """A 6×4 array of spots (15–60° cones, blends 0–1, one with a non-uniform scale) aimed at
+    the floor and the wall, plus a dim area fill: cone bounds of many narrow emitters."""
+    for i in range(6):
+        for j in range(4):
+            n = i * 4 + j
+            s = light(f"Spot.{n:02d}", "SPOT", (-3.75 + 1.5 * i, -3.0 + 1.2 * j, 4.2),
+                      energy=40.0 + 60.0 * ((n * 11) % 24) / 23.0, color=(1.0, 0.9, 0.8),
+                      spot_size=math.radians(15.0 + 45.0 * ((n * 7) % 24) / 23.0),
+                      spot_blend=((n * 5) % 24) / 23.0, shadow_soft_size=0.05)
+            x, y = s.location.x, s.location.y
+            _aim(s, (0.8 * x, 2.9 if j == 3 else y + 0.8, 0.0 if j < 3 else 1.5))
+            if n == 9:
+                s.scale = (1.0, 0.4, 1.0)   # an elliptic cone
+    fill = light("Area.fill", "AREA", (0.0, -3.0, 4.5), energy=8.0, shape="RECTANGLE",
+                 size=2.0, size_y=1.0, color=(0.8, 0.8, 1.0))
+    _aim(fill, (0.0, -2.6, 3.5))
+
+
+def s_narrow_spread() -> None:
+    """Area lights with spreads of 5–20° (square, disk and ellipse) aimed at spots on the floor
+    and the wall, a point light and a sun: issue 3's scene, where a spread-blind area energy
+    undersamples most."""
+    for n, (pos, target, spread, energy, shape) in enumerate((
+            ((-3.0, -2.0, 4.0), (-2.5, -1.0, 0.0), 5.0, 40.0, "SQUARE"),
+            ((-1.0, -2.5, 4.5), (-0.5, -0.5, 0.0), 10.0, 60.0, "DISK"),
+            ((1.0, -3.0, 4.0), (1.5, 3.0, 1.5), 15.0, 80.0, "SQUARE"),
+            ((3.0, -1.5, 4.5), (2.5, -1.0, 0.0), 20.0, 100.0, "ELLIPSE"))):
+        a = light(f"Area.spread{spread:.0f}", "AREA", pos, energy=energy, shape=shape, size=0.5,
+                  size_y=0.35, spread=math.radians(spread))
+        _aim(a, target)
+    light("Point", "POINT", (0.0, -1.0, 2.0), energy=30.0, color=(1.0, 0.83, 0.67),
+          shadow_soft_size=0.1)
+    light("Sun", "SUN", (0, 0, 6), (0.7, 0.0, 2.2), energy=0.4, angle=math.radians(5.0))
+
+
+def world_hdr(scene: bpy.types.Scene) -> None:
+    """An HDR-like equirectangular world (a packed float image): a dim blue sky, a bright warm
+    region 5° above the horizon and a cool one 10° from the zenith, a dark ground; Manual
+    importance map. Stresses the world's sin θ weight (`background_energy`)."""
+    w, h = 256, 128
+    elev = ((np.arange(h) + 0.5) / h - 0.5) * np.pi         # image rows bottom-up: −π/2 … π/2
+    phi = (np.arange(w) + 0.5) / w * 2 * np.pi
+    el, ph = np.meshgrid(elev, phi, indexing="ij")
+    rgb = np.where(el[..., None] > 0, np.array([0.15, 0.2, 0.35]), np.array([0.003, 0.003, 0.004]))
+    d = np.stack([np.cos(el) * np.cos(ph), np.cos(el) * np.sin(ph), np.sin(el)], -1)
+    for el0, ph0, radius, colour in ((5.0, 100.0, 4.0, (120.0, 90.0, 45.0)),
+                                     (80.0, 250.0, 5.0, (45.0, 60.0, 90.0))):
+        e0, p0 = math.radians(el0), math.radians(ph0)
+        c = np.array([math.cos(e0) * math.cos(p0), math.cos(e0) * math.sin(p0), math.sin(e0)])
+        ang = np.arccos(np.clip(d @ c, -1.0, 1.0))
+        rgb = rgb + np.exp(-(ang / math.radians(radius)) ** 2)[..., None] * np.asarray(colour)
+    img = bpy.data.images.new("HDR", w, h, alpha=True, float_buffer=True)
+    img.pixels.foreach_set(np.concatenate([rgb, np.ones((h, w, 1))], axis=2).astype(np.float32)
+                           .ravel())
+    img.pack()
+    world = bpy.data.worlds.new("HDR")
+    world.use_nodes = True
+    tree = world.node_tree
+    env = tree.nodes.new("ShaderNodeTexEnvironment")
+    env.image = img
+    tree.links.new(env.outputs["Color"], tree.nodes["Background"].inputs["Color"])
+    world.cycles.sampling_method = "MANUAL"
+    world.cycles.sample_map_resolution = 256
+    scene.world = world
+
+
+def s_sun_env() -> None:
+    """A sharp sun (1°) and the HDR-like world of `world_hdr`: the sun against a world whose
+    energy sits near the horizon and near the pole, where the sin θ weight differs most."""
+    light("Sun", "SUN", (0, 0, 6), (0.9, 0.0, 2.6), energy=2.0, angle=math.radians(1.0),
+          color=(1.0, 0.95, 0.85))
+
+
+def s_instanced() -> None:
+    """Scaled and instanced lights: a 'fixture' collection (a point light, a spot with a
+    non-uniform scale, a scaled area light and a small emissive cube) instanced five times
+    with different transforms and uniform scales, plus a directly non-uniformly scaled area
+    light: the light transforms the tree must read through instancing and scale."""
+    fixture = bpy.data.collections.new("Fixture")
+    objs = [light("F.point", "POINT", (0.0, 0.0, 0.0), energy=40.0, color=(1.0, 0.8, 0.6),
+                  shadow_soft_size=0.1),
+            light("F.spot", "SPOT", (0.0, 0.0, -0.2), energy=150.0, spot_size=math.radians(40),
+                  spot_blend=0.4, shadow_soft_size=0.05),
+            light("F.area", "AREA", (0.4, 0.0, 0.1), (0.0, 1.2, 0.0), energy=30.0, size=0.4,
+                  color=(0.7, 0.8, 1.0))]
+    objs[1].scale = (1.0, 0.5, 1.0)
+    objs[2].scale = (2.0, 1.0, 1.0)
+    objs.append(box("F.glow", (-0.4, 0.0, 0.0), (0.08, 0.08, 0.08),
+                    emission("F.glow", 2500.0, 40.0)))
+    scene_coll = bpy.context.scene.collection
+    for ob in objs:
+        scene_coll.objects.unlink(ob)
+        fixture.objects.link(ob)
+    for n, (loc, rot_z, scale) in enumerate((((-3.0, -1.5, 3.5), 0.0, 1.0),
+                                              ((-1.2, 0.5, 3.0), 0.8, 0.7),
+                                              ((0.8, -2.0, 3.8), -0.5, 1.3),
+                                              ((2.6, 1.0, 3.2), 1.6, 0.9),
+                                              ((3.2, -2.5, 2.4), 2.4, 0.5))):
+        inst = _link(bpy.data.objects.new(f"Fixture.{n}", None))
+        inst.instance_type = "COLLECTION"
+        inst.instance_collection = fixture
+        inst.location, inst.rotation_euler, inst.scale = loc, (0.0, 0.0, rot_z), (scale,) * 3
+    wide = light("Area.scaled", "AREA", (0.0, -3.5, 2.5), energy=60.0, size=0.5,
+                 color=(1.0, 0.9, 0.9))
+    _aim(wide, (0.0, 1.0, 0.5))
+    wide.scale = (3.0, 0.4, 1.0)
+
+
+def s_interior() -> None:
+    """An interior: a closed room (the camera inside) lit through a window in its left wall by
+    a Hosek-Wilkie sky with its sun (the window is a light portal) and by two lamps inside (a
+    warm point light and a spot over the table): sky and lamps compete for the tree."""
+    wall = diffuse("Interior", (0.75, 0.72, 0.68))
+    # The room: x ∈ [−4, 4], y ∈ [−4, 3] (the suite's back wall), z ∈ [0, 4]. The left wall
+    # (x = −4) has a window y ∈ [−1, 1.5], z ∈ [1, 3], made of four panels around it.
+    plane("Ceiling", (0, -0.5, 4.0), (4.0, 3.5), (math.pi, 0, 0), wall)
+    plane("Right", (4.0, -0.5, 2.0), (2.0, 3.5), (0, -math.pi / 2, 0), wall)
+    plane("Front", (0, -4.0, 2.0), (4.0, 2.0), (-math.pi / 2, 0, 0), wall)
+    for name, (y0, y1, z0, z1) in (("Left.low", (-4.0, 3.0, 0.0, 1.0)),
+                                   ("Left.high", (-4.0, 3.0, 3.0, 4.0)),
+                                   ("Left.front", (-4.0, -1.0, 1.0, 3.0)),
+                                   ("Left.back", (1.5, 3.0, 1.0, 3.0))):
+        plane(name, (-4.0, (y0 + y1) / 2, (z0 + z1) / 2), ((z1 - z0) / 2, (y1 - y0) / 2),
+              (0, math.pi / 2, 0), wall)
+    # The portal fills the window just outside it; its −Z (the emitting side) points into the
+    # room (+x), its size along z and size_y along y.
+    portal = light("Window", "AREA", (-4.02, 0.25, 2.0), (0.0, -math.pi / 2, 0.0),
+                   shape="RECTANGLE", size=2.0, size_y=2.5)
+    portal.data.cycles.is_portal = True
+    cam = bpy.context.scene.camera
+    cam.location = (2.8, -3.6, 2.2)
+    _aim(cam, (-1.5, 1.0, 1.3))
+    cam.data.lens = 16.0
+    light("Lamp", "POINT", (2.5, 2.0, 3.2), energy=60.0, color=(1.0, 0.75, 0.5),
+          shadow_soft_size=0.15)
+    spot = light("Spot.table", "SPOT", (0.0, 1.0, 3.9), energy=120.0,
+                 spot_size=math.radians(50), spot_blend=0.5, shadow_soft_size=0.05)
+    _aim(spot, (0.0, 1.0, 0.0))
+
+
+def world_interior_sky(scene: bpy.types.Scene) -> None:
+    """The interior's world: a Hosek-Wilkie sky, low sun from the window's side."""
+    world_sky(scene, strength=2.0)
+    sky = next(n for n in scene.world.node_tree.nodes if n.bl_idname == "ShaderNodeTexSky")
+    sky.sun_direction = (-0.8, 0.1, 0.45)
+
+
 SCENES: dict[str, tuple[Callable[[], None], Callable[[bpy.types.Scene], None]]] = {
     "point": (s_point, world_color),
     "spot": (s_spot, world_color),
@@ -321,6 +555,13 @@ SCENES: dict[str, tuple[Callable[[], None], Callable[[bpy.types.Scene], None]]] 
     "mesh_light": (s_mesh_light, world_color),
     "world_texture": (s_world_texture, world_image),
     "figure1": (s_figure1, world_sky),
+    "points1000": (s_points1000, world_color),
+    "mesh_dense": (s_mesh_dense, world_color),
+    "spot_array": (s_spot_array, world_color),
+    "narrow_spread": (s_narrow_spread, world_color),
+    "sun_env": (s_sun_env, world_hdr),
+    "instanced": (s_instanced, world_color),
+    "interior": (s_interior, world_interior_sky),
 }
 
 

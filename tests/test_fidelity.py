@@ -40,8 +40,10 @@ def fidelity(tmp_path_factory, patched) -> tuple[list[dict], Path]:
 
 def test_suite_has_the_scenes_the_issue_asks_for():
     names = {b.stem for b in BLENDS}
-    assert len(names) >= 6
-    assert {"point", "spot", "area", "sun", "mesh_light", "world_texture", "figure1"} <= names
+    assert len(names) >= 8
+    assert {"point", "spot", "area", "sun", "mesh_light", "world_texture", "figure1",
+            "points1000", "mesh_dense", "spot_array", "narrow_spread", "sun_env", "instanced",
+            "interior"} <= names
 
 
 @pytest.mark.parametrize("name", [b.name for b in BLENDS])
