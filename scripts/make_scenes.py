@@ -460,6 +460,10 @@ def world_hdr(scene: bpy.types.Scene) -> None:
     tree = world.node_tree
     env = tree.nodes.new("ShaderNodeTexEnvironment")
     env.image = img
+    # Generated coordinates linked: Cycles keeps a world light (and its importance map) only
+    # for a world shader that varies in space; an unlinked vector does not count.
+    coord = tree.nodes.new("ShaderNodeTexCoord")
+    tree.links.new(coord.outputs["Generated"], env.inputs["Vector"])
     tree.links.new(env.outputs["Color"], tree.nodes["Background"].inputs["Color"])
     world.cycles.sampling_method = "MANUAL"
     world.cycles.sample_map_resolution = 256
