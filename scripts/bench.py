@@ -45,20 +45,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 from light_tree_ab import builtin_scenes, compare, runner, variants  # noqa: E402
 from light_tree_ab.export.xml_writer import write_bytes_atomic, write_text_atomic  # noqa: E402
 
-try:  # the suite's extra scenes (optional module)
-    from light_tree_ab import bench_scenes  # noqa: E402
-    EXTRA_SCENES = bench_scenes.SCENES
-except ImportError:  # pragma: no cover
-    bench_scenes = None
-    EXTRA_SCENES = {}
-
 REPO = runner.REPO_ROOT
 STOCK = "stock bpy 4.3.0"
 DEFAULT = "default"
 QUICK = {"scenes": "narrow_spread,sun_sky,blend_files/point.blend", "samples": "4,16",
          "seeds": 2, "reference_samples": 128, "width": 48, "height": 36}
 # The default run: the .blend suite of blend_files/ (made by scripts/make_scenes.py). The
-# built-in XML scenes (builtin_scenes, bench_scenes) are there by name for --scenes.
+# built-in XML scenes (builtin_scenes) are there by name for --scenes.
 FULL_SCENES = ",".join(f"blend_files/{p.name}" for p in sorted((REPO / "blend_files").glob(
     "*.blend")))
 BOOTSTRAP = 1000
@@ -70,10 +63,6 @@ MAX_EXTRAPOLATION = 1.5
 
 class BenchError(Exception):
     """Bad input or a failed step: one line for the user."""
-
-
-def all_scenes() -> dict:
-    return {**builtin_scenes.SCENES, **EXTRA_SCENES}
 
 
 # -- .blend helpers, run in a subprocess with the bpy module ---------------------------------
@@ -146,11 +135,8 @@ def prepare_scene(token: str, folder: Path, width: int, height: int) -> Scene:
                                       "height": height})
         return Scene(name, xml, frozenset(info["kinds"]), blend, info["warnings"], (width, height))
     xml = folder / f"{token}.xml"
-    if token in builtin_scenes.SCENES:
-        builtin_scenes.write_scene(token, xml, width, height)
-    else:
-        bench_scenes.write_scene(token, xml, width, height)
-    return Scene(token, xml, all_scenes()[token][1])
+    builtin_scenes.write_scene(token, xml, width, height)
+    return Scene(token, xml, builtin_scenes.SCENES[token][1])
 
 
 # -- statistics ------------------------------------------------------------------------------
@@ -243,7 +229,7 @@ def parse(argv: list[str]) -> argparse.Namespace:
                          f"({2 * args.ladder[-1]})")
     if not (1 <= args.width <= 4096 and 1 <= args.height <= 4096):
         raise BenchError("--width and --height must be between 1 and 4096")
-    names = all_scenes()
+    names = builtin_scenes.SCENES
     args.scene_list = [s for s in args.scenes.split(",") if s]
     if not args.scene_list:
         raise BenchError("--scenes is empty")

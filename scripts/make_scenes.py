@@ -9,7 +9,7 @@ Mix/Add Shader and a UV-mapped checker material) and differs in its lights. The 
 cover one light type each (`point`, `spot`, `area`, `sun`, `mesh_light`, `world_texture`) and the
 design note's Figure-1-like mix of all of them (`figure1`); the benchmark suite's scenes
 (`scripts/bench.py`'s default run) add what stresses the tree: `points1000`, `mesh_dense`
-(26 624 emissive triangles, one mesh textured), `spot_array`, `narrow_spread`, `sun_env` (an
+(26 496 emissive triangles, one mesh textured), `spot_array`, `narrow_spread`, `sun_env` (an
 HDR-like world with bright regions near the horizon and the zenith), `instanced` (scaled and
 instanced lights) and `interior` (sky through a portal window and lamps). Each scene function's
 docstring says what it stresses. Deterministic: closed-form patterns, no random numbers.
@@ -380,8 +380,8 @@ def textured_emission(name: str, strength: float) -> bpy.types.Material:
 
 def s_mesh_dense() -> None:
     """Mesh lights with many triangles: a curved panel of 72×72 quads (10 368 triangles) with a
-    checker-textured emission, a glowing sphere of 128×64 faces (16 256 triangles) with a plain
-    one, and a point light: 26 624 emissive triangles in the tree."""
+    checker-textured emission, a glowing UV sphere of 128×64 segments (16 128 triangles) with a
+    plain one, and a point light: 26 496 emissive triangles in the tree."""
     def panel(gu, gv):
         ang = gv * (math.pi / 2)     # a quarter cylinder above the back, facing floor and camera
         return np.stack([-3.0 + 6.0 * gu, 2.8 - 1.5 * np.sin(ang),

@@ -136,25 +136,6 @@ def test_bad_input(args, words, tmp_path):
     assert not (tmp_path / "o").exists()
 
 
-def test_bench_scenes_render(tmp_path, patched):
-    """The suite's extra scenes: valid XML for the patched build, finite, lit; the emissive
-    mesh has at least 10^4 triangles and the world map is written next to its scene."""
-    from light_tree_ab import bench_scenes, compare, runner
-    import numpy as np
-    for name in bench_scenes.SCENES:
-        xml = bench_scenes.write_scene(name, tmp_path / name / "scene.xml", 32, 24)
-        res = runner.render(runner.RenderJob(xml, tmp_path / name / "o.exr", 2, 1,
-                                             binary=patched))
-        img = compare.read_rgb(res.output)
-        assert img.shape[:2] == (24, 32) and np.isfinite(img).all() and img.mean() > 1e-3, name
-    import xml.etree.ElementTree as ET
-    meshes = ET.parse(tmp_path / "textured_mesh" / "scene.xml").getroot().iter("mesh")
-    assert max(sum(int(n) - 2 for n in m.get("nverts").split()) for m in meshes) >= 10_000
-    assert (tmp_path / "sun_env" / "sun_env_hdr.exr").is_file()
-    lights = ET.parse(tmp_path / "many_points" / "scene.xml").getroot().iter("light")
-    assert sum(l.get("light_type") == "point" for l in lights) == 1000
-
-
 def test_build_time_quick(tmp_path, patched, unpatched):
     proc = _bench("--build-time", "--emitters", "100,2000", "--repeats", "1", "--out",
                   str(tmp_path), timeout=120)

@@ -8,6 +8,7 @@ a 3 % light strength error, and area lights left visible to the camera (the XML 
 from __future__ import annotations
 
 import json
+import math
 import re
 import subprocess
 import sys
@@ -44,6 +45,46 @@ def test_suite_has_the_scenes_the_issue_asks_for():
     assert {"point", "spot", "area", "sun", "mesh_light", "world_texture", "figure1",
             "points1000", "mesh_dense", "spot_array", "narrow_spread", "sun_env", "instanced",
             "interior"} <= names
+
+
+def _elements(xml: Path, tag: str) -> list[tuple[object, str | None]]:
+    """(element, the shader of its enclosing <state>) for every `tag` element of a Cycles XML."""
+    import xml.etree.ElementTree as ET
+    found = []
+
+    def walk(node, shader):
+        for child in node:
+            inner = child.get("shader", shader) if child.tag == "state" else shader
+            if child.tag == tag:
+                found.append((child, inner))
+            walk(child, inner)
+    walk(ET.parse(xml).getroot(), None)
+    return found
+
+
+def test_suite_scenes_have_what_they_stress(fidelity):
+    """The exported benchmark scenes hold what their docstrings promise (issue 5)."""
+    _, out = fidelity
+    lights = {name: [e for e, _ in _elements(out / name / "scene.xml", "light")
+                     if e.get("light_type") != "background"]
+              for name in ("points1000", "spot_array", "narrow_spread", "instanced", "interior")}
+    assert sum(l.get("light_type") == "point" for l in lights["points1000"]) == 1000
+    emissive = sum(sum(int(n) - 2 for n in m.get("nverts").split())
+                   for m, shader in _elements(out / "mesh_dense" / "scene.xml", "mesh")
+                   if shader in ("material/Panel.checker", "material/Glow"))
+    assert 10_000 <= emissive <= 100_000
+    assert _elements(out / "mesh_dense" / "scene.xml", "checker_texture")
+    spots = [l for l in lights["spot_array"] if l.get("light_type") == "spot"]
+    assert len(spots) == 24 and len({l.get("spot_smooth") for l in spots}) > 10
+    spreads = [float(l.get("spread")) for l in lights["narrow_spread"]
+               if l.get("light_type") == "area"]
+    assert len(spreads) == 4 and all(math.radians(5) - 1e-6 <= s <= math.radians(20) + 1e-6
+                                     for s in spreads)
+    # Five instances of a fixture of three lights, plus one directly scaled area light.
+    assert len(lights["instanced"]) == 5 * 3 + 1
+    assert any(l.get("is_portal") == "true" for l in lights["interior"])
+    assert any(e.get("light_type") == "background"
+               for e, _ in _elements(out / "interior" / "scene.xml", "light"))
 
 
 @pytest.mark.parametrize("name", [b.name for b in BLENDS])
