@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Benchmark (not a test): render time per sample of the patched build at its default variants
-against the unpatched control, on the demo scene, paired A B A B … in one run.
+against the unpatched control, on the demo scene, paired A B A B … in one run; or, with
+`--variant socket=value`, of the patched build at that variant against its own defaults.
 
 Per-sample time is measured by differencing: t(S_hi) − t(S_lo) over S_hi − S_lo samples, whole
 process wall time, so scene loading, kernel set-up and the tree build cancel and both binaries
@@ -8,6 +9,7 @@ are timed the same way (the unpatched one does not print its render time). Each 
 (patched, unpatched) in alternating order; the table gives the ratio's min / median / max.
 
     python scripts/bench_overhead.py [--pairs 9] [--lo 4] [--hi 36] [--threads 1] [--out DIR]
+        [--scene figure1] [--variant light_tree_energy=exact]
 """
 from __future__ import annotations
 
@@ -22,16 +24,17 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 
-from light_tree_ab import builtin_scenes, runner  # noqa: E402
+from light_tree_ab import builtin_scenes, runner, variants  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
 
 def per_sample_time(binary: Path, scene: Path, lo: int, hi: int, tmp: Path,
-                    threads: int) -> float:
+                    threads: int, setting: dict[str, str]) -> float:
     times = {}
     for samples in (lo, hi):
         res = runner.render(runner.RenderJob(scene, tmp / f"{binary.parent.parent.name}.exr",
-                                             samples, seed=1, binary=binary, threads=threads))
+                                             samples, seed=1, variant=setting, binary=binary,
+                                             threads=threads))
         times[samples] = res.wall_time
     return (times[hi] - times[lo]) / (hi - lo)
 
@@ -44,30 +47,46 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--threads", type=int, default=1,
                     help="render threads (1 leaves a core for the rest of the machine: less noise)")
     ap.add_argument("--scene", default="figure1", choices=sorted(builtin_scenes.SCENES))
+    ap.add_argument("--variant", default=None, metavar="SOCKET=VALUE",
+                    help="time this variant of the patched build against its defaults instead "
+                         "of the defaults against the unpatched build")
     ap.add_argument("--out", type=Path, default=runner.REPO_ROOT / "results" / "bench_overhead")
     args = ap.parse_args(argv)
     if not 0 < args.lo < args.hi or args.pairs < 1:
         ap.error("need 0 < --lo < --hi and --pairs >= 1")
+    setting = {}
+    if args.variant is not None:
+        try:
+            setting = {k: v[0] for k, v in variants.parse_assignments(args.variant).items()}
+        except ValueError as e:
+            ap.error(str(e))
+    # (label, binary, variant setting) of the measured build A and the baseline B.
     try:
         patched = runner.check_binary(runner.default_binary("patched"))
-        unpatched = runner.check_binary(runner.default_binary("unpatched"))
+        if setting:
+            a = (args.variant, patched, setting)
+            b = ("default", patched, {})
+        else:
+            a = ("patched", patched, {})
+            b = ("unpatched", runner.check_binary(runner.default_binary("unpatched")), {})
         args.out.mkdir(parents=True, exist_ok=True)
         rows = []
         with tempfile.TemporaryDirectory() as tmp_name:
             tmp = Path(tmp_name)
             scene = builtin_scenes.write_scene(args.scene, tmp / "scene.xml")
             for i in range(args.pairs):
-                order = [("patched", patched), ("unpatched", unpatched)]
-                if i % 2:
-                    order.reverse()
-                t = {name: per_sample_time(b, scene, args.lo, args.hi, tmp, args.threads)
-                     for name, b in order}
-                rows.append((i, t["patched"], t["unpatched"], t["patched"] / t["unpatched"]))
-                print(f"pair {i}: patched {t['patched'] * 1e3:.2f} ms/spp  unpatched "
-                      f"{t['unpatched'] * 1e3:.2f} ms/spp  ratio {rows[-1][3]:.4f}", flush=True)
+                order = [a, b] if i % 2 == 0 else [b, a]
+                t = {label: per_sample_time(binary, scene, args.lo, args.hi, tmp, args.threads,
+                                            s)
+                     for label, binary, s in order}
+                rows.append((i, t[a[0]], t[b[0]], t[a[0]] / t[b[0]]))
+                print(f"pair {i}: {a[0]} {t[a[0]] * 1e3:.2f} ms/spp  {b[0]} "
+                      f"{t[b[0]] * 1e3:.2f} ms/spp  ratio {rows[-1][3]:.4f}", flush=True)
         ratios = [r[3] for r in rows]
         stamp = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-        table = (f"Patched (default variants) / unpatched render time per sample, scene "
+        what = (f"Patched {a[0]} / patched default" if setting
+                else "Patched (default variants) / unpatched")
+        table = (f"{what} render time per sample, scene "
                  f"{args.scene} 320x240, {args.pairs} pairs, {args.lo}->{args.hi} spp, "
                  f"{args.threads} thread(s) ({stamp})\n\n"
                  "| ratio min | ratio median | ratio max |\n|---|---|---|\n"
@@ -75,7 +94,7 @@ def main(argv: list[str]) -> int:
         print("\n" + table)
         with open(args.out / "pairs.csv.tmp", "w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["pair", "patched_s_per_spp", "unpatched_s_per_spp", "ratio"])
+            w.writerow(["pair", "a_s_per_spp", "b_s_per_spp", "ratio"])
             w.writerows(rows)
         (args.out / "pairs.csv.tmp").replace(args.out / "pairs.csv")
         write_text_atomic(args.out / "summary.md", table)

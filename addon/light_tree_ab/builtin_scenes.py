@@ -195,6 +195,22 @@ def points_grid(doc: CyclesXML, width: int, height: int) -> None:
     _black_world(doc)
 
 
+def unnormalized(doc: CyclesXML, width: int, height: int) -> None:
+    """Lights with `normalize` off (a 0.5 m point light, a 30° spot, a 2 m area light) beside
+    a normalized point light: `exact`'s build-time-only terms (S·r² and S·A/π instead of the
+    normalized S/(4π) and S/π) change the estimator, and the kernel does no extra work."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "point", light_tfm((-2.5, -1.5, 2.5)), (40.0, 32.0, 25.0), size=0.5,
+          normalize=False)
+    _lamp(doc, "spot", light_tfm((2.0, -2.0, 3.5), (-0.3, 0.5, -1.0)), (150.0, 150.0, 180.0),
+          size=0.1, spot_angle=math.radians(30.0), spot_smooth=0.2, normalize=False)
+    _lamp(doc, "area", light_tfm((0.5, -2.5, 4.0), (0.0, 0.3, -1.0)), (25.0, 25.0, 25.0),
+          size=1.0, sizeu=2.0, sizev=1.0, normalize=False)
+    _lamp(doc, "point", light_tfm((1.2, -0.5, 0.6)), (10.0, 10.0, 10.0), size=0.05)
+    _black_world(doc)
+
+
 # name -> (builder, light kinds present)
 SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] = {
     "figure1": (figure1, frozenset({"point", "spot", "area", "sun", "mesh", "background"})),
@@ -205,6 +221,8 @@ SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] 
     "sun_only": (sun_only, frozenset({"sun"})),
     "narrow_spread": (narrow_spread, frozenset({"area_spread", "point", "sun"})),
     "points_grid": (points_grid, frozenset({"point", "point_cluster"})),
+    "unnormalized": (unnormalized, frozenset({"point", "point_cluster", "spot", "area",
+                                              "unnormalized"})),
 }
 
 
