@@ -84,6 +84,9 @@ def _blend_worker(argv: list[str]) -> int:
         scene.cycles.device = "CPU"
         scene.cycles.samples = args["samples"]
         scene.cycles.seed = args["seed"]
+        # As every other render of the benchmark (runner.UNCLAMPED): no sample clamping.
+        scene.cycles.sample_clamp_direct = 0.0
+        scene.cycles.sample_clamp_indirect = 0.0
         scene.cycles.use_animated_seed = False
         scene.cycles.use_denoising = False   # not expressible in the export either
         r.use_compositing = False
@@ -294,12 +297,13 @@ def run(args: argparse.Namespace) -> Path:
     for sc, vs in plan:
         xml_bytes = sc.xml.read_bytes()
         key = hashlib.sha256(xml_bytes + ref_hash.encode() + repr(
-            (args.reference_samples, args.width, args.height)).encode()).hexdigest()[:16]
+            (args.reference_samples, args.width, args.height, runner.UNCLAMPED)).encode()
+        ).hexdigest()[:16]
         ref_path = args.cache / f"bench-{Path(sc.name).stem}-{key}.exr"
         if not ref_path.exists():
             bar.set_postfix_str(f"{sc.name}: reference {args.reference_samples} spp")
             runner.render(runner.RenderJob(sc.xml, ref_path, args.reference_samples, 7919,
-                                           binary=ref_binary))
+                                           binary=ref_binary, extra_integrator=runner.UNCLAMPED))
         ref = compare.read_rgb(ref_path)
         cell_key = hashlib.sha256(xml_bytes + bin_hash.encode() + key.encode()).hexdigest()[:16]
         labels = [variant_label(n, v) for n, v in vs]
@@ -346,7 +350,8 @@ def render_cell(sc: Scene, lab: str, vs, spp: int, seed: int, binary: Path, ref,
         else:
             n, v = dict((variant_label(a, b), (a, b)) for a, b in vs)[lab]
             res = runner.render(runner.RenderJob(sc.xml, exr, spp, seed + 1,
-                                                 {n: v} if n else {}, binary=binary))
+                                                 {n: v} if n else {}, binary=binary,
+                                                 extra_integrator=runner.UNCLAMPED))
             if res.render_time is None:
                 raise BenchError(f"{binary} printed no 'Render time'; is it the patched build?")
             t = res.render_time

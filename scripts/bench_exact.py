@@ -29,7 +29,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 from light_tree_ab import builtin_scenes, compare, figures, runner, variants  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
-MODES = {"direct": {"max_bounce": 0}, "full": {}}
+# Integrator overrides per mode, clamping off in both (runner.UNCLAMPED).
+MODES = {"direct": {"max_bounce": 0, **runner.UNCLAMPED}, "full": dict(runner.UNCLAMPED)}
 REGION = 32
 
 

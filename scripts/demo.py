@@ -45,19 +45,22 @@ def main(argv: list[str]) -> int:
         scene = builtin_scenes.write_scene(args.scene, args.out / f"{args.scene}.xml",
                                            args.width, args.height)
         key = hashlib.sha256(scene.read_bytes() + args.binary.read_bytes()
-                             + f"{args.reference_samples}".encode()).hexdigest()[:12]
+                             + f"{args.reference_samples} {runner.UNCLAMPED}".encode()
+                             ).hexdigest()[:12]
         ref_path = args.out / f"reference-{key}.exr"
         if not ref_path.exists():
             print(f"demo: reference, {args.reference_samples} spp (cached as {ref_path.name})")
             runner.render(runner.RenderJob(scene, ref_path, args.reference_samples, seed=12345,
-                                           binary=args.binary))
+                                           binary=args.binary,
+                                           extra_integrator=runner.UNCLAMPED))
         reference = compare.read_rgb(ref_path)
 
         images, lines = [], []
         for label, assignment in VARIANTS:
             out = args.out / f"{args.scene}_{variants.label(assignment)}.exr"
             res = runner.render(runner.RenderJob(scene, out, args.samples, args.seed, assignment,
-                                                 binary=args.binary))
+                                                 binary=args.binary,
+                                                 extra_integrator=runner.UNCLAMPED))
             img = compare.read_rgb(out)
             images.append((label, img))
             lines.append(f"| {label} | {compare.relmse(img, reference):.5f} | "

@@ -106,7 +106,7 @@ def plan(requested: dict[str, list[str]], kinds: set[str]) -> tuple[list[dict[st
 def reference_path(job: ABJob) -> Path:
     binary = runner.check_binary(job.binary)
     key = hashlib.sha256(job.scene.read_bytes() + binary.read_bytes()
-                         + f"{job.reference_samples}".encode()).hexdigest()[:12]
+                         + f"{job.reference_samples} {runner.UNCLAMPED}".encode()).hexdigest()[:12]
     return job.out / f"reference-{key}.exr"
 
 
@@ -121,7 +121,8 @@ def run(job: ABJob, progress: Optional[Callable[[str], None]] = None,
     if not ref.exists():
         say(f"reference: {job.reference_samples} spp (cached as {ref.name})")
         runner.render(runner.RenderJob(job.scene, ref, job.reference_samples, REFERENCE_SEED,
-                                       binary=job.binary, threads=job.threads), cancel=cancel)
+                                       binary=job.binary, threads=job.threads,
+                                       extra_integrator=runner.UNCLAMPED), cancel=cancel)
     reference = compare.read_rgb(ref)
     results = [VariantResult(_label(a), a) for a in assignments]
     # Seeds in the outer loop: every variant sees the same machine state, and a cancelled run
@@ -131,7 +132,8 @@ def run(job: ABJob, progress: Optional[Callable[[str], None]] = None,
             out = job.out / f"{variants.label(res.assignment)}_seed{seed}.exr"
             say(f"{res.label}: seed {seed + 1}/{job.seeds}, {job.samples} spp")
             r = runner.render(runner.RenderJob(job.scene, out, job.samples, seed, res.assignment,
-                                               binary=job.binary, threads=job.threads),
+                                               binary=job.binary, threads=job.threads,
+                                               extra_integrator=runner.UNCLAMPED),
                               cancel=cancel)
             img = compare.read_rgb(out)
             res.files.append(out)

@@ -51,6 +51,14 @@ class RenderJob:
     extra_integrator: dict[str, str] = field(default_factory=dict)
 
 
+# Integrator overrides for every render whose error is measured (references and variants):
+# Cycles clamps indirect samples at 10 by default (Blender's default too), and a clamp is a bias
+# that depends on the estimator — a variant that samples a bright light more often gets clamped
+# less, so against a clamped reference of another variant it looks worse (measured on
+# narrow_spread: +32 % in one region with the clamp, within noise without it).
+UNCLAMPED = {"sample_clamp_direct": 0.0, "sample_clamp_indirect": 0.0}
+
+
 @dataclass
 class RenderResult:
     output: Path
