@@ -10,6 +10,7 @@ seeds, render time (the patched binary's own "Render time", same process), effic
 32×32 regions where `exact` is worse than `scaled` beyond their confidence interval.
 
     python scripts/bench_exact.py [--seeds 8] [--samples 16] [--scenes narrow_spread,figure1]
+    python scripts/bench_exact.py --scenes blend_files/narrow_spread.blend,blend_files/area.blend
     python scripts/bench_exact.py --socket light_tree_point_realign --values false,true
 """
 from __future__ import annotations
@@ -25,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # bench.py, for .blend scenes
 
 from light_tree_ab import builtin_scenes, compare, figures, runner, variants  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
@@ -76,8 +78,9 @@ def main(argv: list[str]) -> int:
     base_v, cand_v = VARIANTS
     scenes = args.scenes.split(",")
     for s in scenes:
-        if s not in builtin_scenes.SCENES:
-            ap.error(f"unknown scene '{s}'; allowed: {', '.join(sorted(builtin_scenes.SCENES))}")
+        if not (s in builtin_scenes.SCENES or (s.endswith(".blend") and Path(s).is_file())):
+            ap.error(f"unknown scene '{s}'; allowed: {', '.join(sorted(builtin_scenes.SCENES))} "
+                     f"or an existing .blend file")
     modes = args.modes.split(",")
     for m in modes:
         if m not in MODES:
@@ -99,8 +102,18 @@ def main(argv: list[str]) -> int:
     lines = [f"| scene | mode | relMSE {b} | relMSE {c} | relMSE ratio {b}/{c} | "
              f"time ratio {c}/{b} | efficiency ratio {c}/{b} | 32×32 regions worse |",
              "|---|---|---|---|---|---|---|---|"]
-    for scene in scenes:
-        xml = builtin_scenes.write_scene(scene, out / f"{scene}.xml", args.width, args.height)
+    for token in scenes:
+        if token.endswith(".blend"):
+            # Exported through the add-on's exporter, as the benchmark suite does.
+            import bench
+            scene = Path(token).name
+            try:
+                xml = bench.prepare_scene(token, out / "scenes", args.width, args.height).xml
+            except bench.BenchError as e:
+                raise runner.RenderError(str(e)) from None
+        else:
+            scene = token
+            xml = builtin_scenes.write_scene(scene, out / f"{scene}.xml", args.width, args.height)
         for mode in modes:
             extra = MODES[mode]
             key = hashlib.sha256(xml.read_bytes() + ref_binary.read_bytes() + repr(
