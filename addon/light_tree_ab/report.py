@@ -57,7 +57,8 @@ def _fmt(x: Any, digits: int = 4) -> str:
 def markdown(data: dict, png_name: str) -> str:
     lines = [f"# Light tree A/B: {data['source']}", "",
              f"{data['samples']} spp × {data['seeds']} seeds per variant; reference "
-             f"{data['reference_samples']} spp at the defaults (`{data['reference']}`); "
+             f"{data['reference_samples']} spp at the defaults (`{data['reference']}`), "
+             f"every render with sample clamping off; "
              f"default = " + ", ".join(f"{k}={v}" for k, v in data["defaults"].items()) + ". "
              f"Lights in the scene: {', '.join(data['light_kinds']) or 'none'}.", "",
              "| variant | render time (s) | relMSE (± 95 % CI) | RMSE (± 95 % CI) | efficiency "
