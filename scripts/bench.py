@@ -605,7 +605,7 @@ def run_build_time(argv: list[str]) -> Path:
     ax.set_yscale("log")
     ax.set_xlabel("emissive triangles")
     ax.set_ylabel("wall time, emissive minus diffuse (s)")
-    ax.set_title("light-tree build time against emitter count (a difference <= 0, i.e. "
+    ax.set_title("light-tree build time against emitter count\n(a difference <= 0, i.e. "
                  "below the noise, is drawn at 1e-4 s)", fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
