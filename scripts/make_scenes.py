@@ -223,6 +223,36 @@ def world_sky(scene: bpy.types.Scene, strength: float = 0.5) -> None:
     scene.world = world
 
 
+def _packed_image_world(scene: bpy.types.Scene, name: str, rgb: np.ndarray, map_resolution: int,
+                        rotation_z: float | None = None) -> None:
+    """A world of one Environment Texture: `rgb` (rows bottom-up) as a packed float image, fed
+    by Texture Coordinate ▸ Generated (through a Mapping rotated about z when given), with a
+    Manual importance map. The linked vector matters: Cycles keeps a world light (and its map)
+    only for a world shader that varies in space, and an unlinked vector does not count."""
+    h, w = rgb.shape[:2]
+    img = bpy.data.images.new(name, w, h, alpha=True, float_buffer=True)
+    img.pixels.foreach_set(np.concatenate([rgb, np.ones((h, w, 1))], axis=2).astype(np.float32)
+                           .ravel())
+    img.pack()
+    world = bpy.data.worlds.new(name)
+    world.use_nodes = True
+    tree = world.node_tree
+    env = tree.nodes.new("ShaderNodeTexEnvironment")
+    env.image = img
+    coord = tree.nodes.new("ShaderNodeTexCoord")
+    vector = coord.outputs["Generated"]
+    if rotation_z is not None:
+        mapping = tree.nodes.new("ShaderNodeMapping")
+        mapping.inputs["Rotation"].default_value = (0.0, 0.0, rotation_z)
+        tree.links.new(vector, mapping.inputs["Vector"])
+        vector = mapping.outputs["Vector"]
+    tree.links.new(vector, env.inputs["Vector"])
+    tree.links.new(env.outputs["Color"], tree.nodes["Background"].inputs["Color"])
+    world.cycles.sampling_method = "MANUAL"
+    world.cycles.sample_map_resolution = map_resolution
+    scene.world = world
+
+
 def world_image(scene: bpy.types.Scene) -> None:
     """Environment Texture of a packed float equirectangular image: bright sky band, a warm
     'sun' spot, dark ground, rotated by a Mapping node."""
@@ -235,24 +265,7 @@ def world_image(scene: bpy.types.Scene) -> None:
                    np.array([0.05, 0.04, 0.03]))
     sun = np.exp(-(((phi - 2.0) ** 2) + ((elev - 0.5) ** 2)) / 0.01)[..., None]
     rgb = sky + sun * np.array([40.0, 30.0, 18.0])
-    img = bpy.data.images.new("Environment", w, h, alpha=True, float_buffer=True)
-    img.pixels.foreach_set(np.concatenate([rgb, np.ones((h, w, 1))], axis=2).astype(np.float32)
-                           .ravel())
-    img.pack()
-    world = bpy.data.worlds.new("Environment")
-    world.use_nodes = True
-    tree = world.node_tree
-    env = tree.nodes.new("ShaderNodeTexEnvironment")
-    env.image = img
-    coord = tree.nodes.new("ShaderNodeTexCoord")
-    mapping = tree.nodes.new("ShaderNodeMapping")
-    mapping.inputs["Rotation"].default_value = (0.0, 0.0, 0.6)
-    tree.links.new(coord.outputs["Generated"], mapping.inputs["Vector"])
-    tree.links.new(mapping.outputs["Vector"], env.inputs["Vector"])
-    tree.links.new(env.outputs["Color"], tree.nodes["Background"].inputs["Color"])
-    world.cycles.sampling_method = "MANUAL"
-    world.cycles.sample_map_resolution = 128
-    scene.world = world
+    _packed_image_world(scene, "Environment", rgb, 128, rotation_z=0.6)
 
 
 # -- the scenes --------------------------------------------------------------------------------
@@ -451,23 +464,7 @@ def world_hdr(scene: bpy.types.Scene) -> None:
         c = np.array([math.cos(e0) * math.cos(p0), math.cos(e0) * math.sin(p0), math.sin(e0)])
         ang = np.arccos(np.clip(d @ c, -1.0, 1.0))
         rgb = rgb + np.exp(-(ang / math.radians(radius)) ** 2)[..., None] * np.asarray(colour)
-    img = bpy.data.images.new("HDR", w, h, alpha=True, float_buffer=True)
-    img.pixels.foreach_set(np.concatenate([rgb, np.ones((h, w, 1))], axis=2).astype(np.float32)
-                           .ravel())
-    img.pack()
-    world = bpy.data.worlds.new("HDR")
-    world.use_nodes = True
-    tree = world.node_tree
-    env = tree.nodes.new("ShaderNodeTexEnvironment")
-    env.image = img
-    # Generated coordinates linked: Cycles keeps a world light (and its importance map) only
-    # for a world shader that varies in space; an unlinked vector does not count.
-    coord = tree.nodes.new("ShaderNodeTexCoord")
-    tree.links.new(coord.outputs["Generated"], env.inputs["Vector"])
-    tree.links.new(env.outputs["Color"], tree.nodes["Background"].inputs["Color"])
-    world.cycles.sampling_method = "MANUAL"
-    world.cycles.sample_map_resolution = 256
-    scene.world = world
+    _packed_image_world(scene, "HDR", rgb, 256)
 
 
 def s_sun_env() -> None:
