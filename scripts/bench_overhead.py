@@ -6,7 +6,7 @@ against the unpatched control, on the demo scene, paired A B A B … in one run;
 Per-sample time is measured by differencing: t(S_hi) − t(S_lo) over S_hi − S_lo samples, whole
 process wall time, so scene loading, kernel set-up and the tree build cancel and both binaries
 are timed the same way (the unpatched one does not print its render time). Each pair is
-(patched, unpatched) in alternating order; the table gives the ratio's min / median / max.
+(measured, baseline) in alternating order; the table gives the ratio's min / median / max.
 
     python scripts/bench_overhead.py [--pairs 9] [--lo 4] [--hi 36] [--threads 1] [--out DIR]
         [--scene figure1] [--variant light_tree_energy=exact]
