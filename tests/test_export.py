@@ -20,7 +20,8 @@ from conftest import BUILD, REPO
 
 from light_tree_ab import runner
 from light_tree_ab.export import cycles_nodes
-from light_tree_ab.export.scene import export_depsgraph
+from light_tree_ab.export.scene import export_depsgraph, guided_sky_sun
+from light_tree_ab.export.shaders import Graph
 
 SRC = BUILD / "src" / "unpatched" / "intern" / "cycles"
 _SOCKET = re.compile(r"\bSOCKET_(?:IN_|OUT_)?[A-Z0-9_]+\(\s*([\w.]+)\s*,")
@@ -301,3 +302,21 @@ def test_camera_field_of_view_and_orthographic_extent(scene, tmp_path, fit, orth
         half = cam.sensor_width / 2 / cam.lens * 30 / 40 if fit == "AUTO" else \
             cam.sensor_height / 2 / cam.lens
         assert float(el.get("fov")) == pytest.approx(2 * math.atan(half), rel=1e-6)
+
+
+@pytest.mark.parametrize("vector,guided", [(None, True), ("coord generated", True),
+                                           ("coord object", False), ("map vector", False)])
+def test_guided_sky_sun(vector, guided):
+    """`sky_sun` (which `exact` re-weighs) is a world whose one Nishita sun disc Cycles samples on
+    its own: Vector unlinked or straight from Texture Coordinate ▸ Generated (light.cpp)."""
+    sky = ("sky_texture", "sky", {"sky_type": "nishita_improved", "sun_disc": True})
+    nodes = [("texture_coordinate", "coord", {}), ("mapping", "map", {}), sky,
+             ("background", "bg", {})]
+    links = [("sky color", "bg color")] + ([(vector, "sky vector")] if vector else [])
+    assert guided_sky_sun(Graph(nodes, links)) == guided
+    no_disc = ("sky_texture", "sky", {"sky_type": "nishita_improved", "sun_disc": False})
+    assert not guided_sky_sun(Graph([no_disc], []))
+    hosek = ("sky_texture", "sky", {"sky_type": "hosek_wilkie", "sun_disc": True})
+    assert not guided_sky_sun(Graph([hosek], []))
+    two = [sky, ("sky_texture", "sky2", sky[2])]
+    assert not guided_sky_sun(Graph(two, []))

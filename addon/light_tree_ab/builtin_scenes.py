@@ -211,6 +211,30 @@ def unnormalized(doc: CyclesXML, width: int, height: int) -> None:
     _black_world(doc)
 
 
+def sky_sun_lamps(doc: CyclesXML, width: int, height: int) -> None:
+    """A Nishita sky with its sun disc low over the back wall (the disc sampled on its own,
+    Generated coordinates), and lamps: a point light in front of the wall, a spot on the floor
+    and a small point light near the glossy box. `exact` counts the disc by its irradiance."""
+    _room(doc, width, height)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "point", light_tfm((-1.5, 2.0, 1.2)), (60.0, 45.0, 30.0), size=0.1)
+    _lamp(doc, "spot", light_tfm((2.5, -2.5, 3.5), (-0.4, 0.6, -1.0)), (300.0, 280.0, 250.0),
+          size=0.1, spot_angle=math.radians(35.0), spot_smooth=0.3)
+    _lamp(doc, "point", light_tfm((0.9, -0.2, 0.4)), (8.0, 8.0, 10.0), size=0.05)
+    doc.background([("texture_coordinate", "coord", {}),
+                    ("sky_texture", "sky", {"sky_type": "nishita_improved", "sun_disc": True,
+                                            "sun_size": math.radians(2.0),
+                                            "sun_elevation": math.radians(12.0),
+                                            "sun_rotation": math.radians(200.0),
+                                            "sun_intensity": 1.0}),
+                    ("background", "bg", {"strength": 0.02})],
+                   [("coord generated", "sky vector"), ("sky color", "bg color"),
+                    ("bg background", "output surface")])
+    with doc.state(shader="default_background"):
+        doc.light("background", [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], use_mis=True,
+                  map_resolution=0)
+
+
 # name -> (builder, light kinds present)
 SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] = {
     "figure1": (figure1, frozenset({"point", "spot", "area", "sun", "mesh", "background"})),
@@ -223,6 +247,8 @@ SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] 
     "points_grid": (points_grid, frozenset({"point", "point_cluster"})),
     "unnormalized": (unnormalized, frozenset({"point", "point_cluster", "spot", "area",
                                               "unnormalized"})),
+    "sky_sun_lamps": (sky_sun_lamps, frozenset({"point", "point_cluster", "spot", "background",
+                                                "sky_sun"})),
 }
 
 

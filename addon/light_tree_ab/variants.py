@@ -28,9 +28,11 @@ class Socket:
 # Light kinds, as the exporters report them. "area_spread": an area light with spread < 180°;
 # "unnormalized": any light with normalize off (its `exact` energy differs from `scaled`);
 # "point_cluster": two or more point lights, which the tree may group into a cluster of point
-# lights only (a single one never is; two far apart may not be, so this is a "can").
+# lights only (a single one never is; two far apart may not be, so this is a "can");
+# "sky_sun": a world whose one Nishita sun disc Cycles samples on its own (`exact` counts it by
+# its irradiance, see export.scene.guided_sky_sun).
 ALL_KINDS = ("point", "spot", "area", "area_spread", "sun", "mesh", "background",
-             "unnormalized", "point_cluster")
+             "unnormalized", "point_cluster", "sky_sun")
 
 # Kinds that make a toggle able to change a scene, but not certain to.
 MAY_KINDS = frozenset({"point_cluster"})
@@ -45,14 +47,16 @@ SOCKETS: dict[str, Socket] = {
                    "unscaled": {"point": "1/4pi", "point_cluster": "1/4pi", "spot": "1/4pi",
                                 "area": "1/pi",
                                 "area_spread": "1/pi", "mesh": "area", "background": "pi*L",
-                                "unnormalized": "unnormalized"},
-                   # scaled -> exact: the spread's peak (and the kernel falloff) and the
-                   # normalize-off terms; the background stays as scaled (measured).
-                   "exact": {"area_spread": "spread peak", "unnormalized": "unnormalized"},
+                                "sky_sun": "pi*L", "unnormalized": "unnormalized"},
+                   # scaled -> exact: the spread's peak (and the kernel falloff), the
+                   # normalize-off terms and a sky texture's sun disc; the rest of the
+                   # background stays as scaled (measured).
+                   "exact": {"area_spread": "spread peak", "unnormalized": "unnormalized",
+                             "sky_sun": "sun irradiance"},
                },
                "Emitter energy in the light tree: raw strength (the design note's 'before'), "
                "strength times each kernel's eval_fac scaling (upstream), or the peak of each "
-               "kernel's full evaluation (area spread, normalize off)."),
+               "kernel's full evaluation (area spread, normalize off, a sky's sun disc)."),
         Socket("background_energy", ("mean", "sin_theta"), "sin_theta",
                {"mean": {"background": "L"}},
                "Average radiance of the world map: plain pixel mean or sin θ (solid-angle) "

@@ -50,6 +50,24 @@ def _require_finite(what: str, attrs: dict[str, Any]) -> None:
                                  f"finite")
 
 
+def guided_sky_sun(graph: Graph) -> bool:
+    """Whether Cycles samples the world's sky-texture sun on its own and leaves it out of the
+    importance map (light.cpp, device_update_background): exactly one Nishita sky with its sun
+    disc, Vector unlinked or linked straight from Texture Coordinate ▸ Generated. `exact`
+    counts that disc by its irradiance in the world's tree energy."""
+    suns = [name for kind, name, attrs in graph.nodes
+            if kind == "sky_texture" and attrs.get("sky_type") == "nishita_improved"
+            and attrs.get("sun_disc")]
+    if len(suns) != 1:
+        return False
+    types = {name: kind for kind, name, _ in graph.nodes}
+    for src, dst in graph.links:
+        if dst == f"{suns[0]} vector":
+            node, _, output = src.partition(" ")
+            return types.get(node) == "texture_coordinate" and output == "generated"
+    return True
+
+
 def _rows(matrix: Any) -> list[list[float]]:
     return [[float(v) for v in row] for row in matrix]
 
@@ -179,6 +197,8 @@ class _Exporter:
             # background variants act on it.
             if graph.spatially_varying and light["use_mis"]:
                 self.kinds.add("background")
+                if guided_sky_sun(graph):
+                    self.kinds.add("sky_sun")
 
     # -- objects -----------------------------------------------------------------------------
     def light_object(self, inst: Any, ob: Any) -> bool:
