@@ -320,3 +320,20 @@ def test_guided_sky_sun(vector, guided):
     assert not guided_sky_sun(Graph([hosek], []))
     two = [sky, ("sky_texture", "sky2", sky[2])]
     assert not guided_sky_sun(Graph(two, []))
+
+
+@pytest.mark.parametrize("textured", [False, True])
+def test_mesh_textured_kind(scene, tmp_path, textured):
+    """A mesh light whose Emission colour is linked (a texture) is `mesh_textured`, which `exact`
+    weighs triangle by triangle; a constant Emission is only `mesh`."""
+    mat, tree = _material("Glow")
+    em = tree.nodes.new("ShaderNodeEmission")
+    tree.links.new(em.outputs["Emission"], tree.nodes["Output"].inputs["Surface"])
+    if textured:
+        checker = tree.nodes.new("ShaderNodeTexChecker")
+        tree.links.new(checker.outputs["Color"], em.inputs["Color"])
+    bpy.ops.mesh.primitive_plane_add(size=1.0, location=(0, 0, 2))
+    bpy.context.active_object.data.materials.append(mat)
+    kinds = _export(scene, tmp_path).light_kinds
+    assert "mesh" in kinds
+    assert ("mesh_textured" in kinds) == textured

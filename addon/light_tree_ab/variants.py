@@ -30,9 +30,10 @@ class Socket:
 # "point_cluster": two or more point lights, which the tree may group into a cluster of point
 # lights only (a single one never is; two far apart may not be, so this is a "can");
 # "sky_sun": a world whose one Nishita sun disc Cycles samples on its own (`exact` counts it by
-# its irradiance, see export.scene.guided_sky_sun).
+# its irradiance, see export.scene.guided_sky_sun); "mesh_textured": a mesh light whose emission
+# is not a constant (`exact` weighs each triangle by its mean emission, on CPU devices).
 ALL_KINDS = ("point", "spot", "area", "area_spread", "sun", "mesh", "background",
-             "unnormalized", "point_cluster", "sky_sun")
+             "unnormalized", "point_cluster", "sky_sun", "mesh_textured")
 
 # Kinds that make a toggle able to change a scene, but not certain to.
 MAY_KINDS = frozenset({"point_cluster"})
@@ -47,16 +48,18 @@ SOCKETS: dict[str, Socket] = {
                    "unscaled": {"point": "1/4pi", "point_cluster": "1/4pi", "spot": "1/4pi",
                                 "area": "1/pi",
                                 "area_spread": "1/pi", "mesh": "area", "background": "pi*L",
-                                "sky_sun": "pi*L", "unnormalized": "unnormalized"},
+                                "sky_sun": "pi*L", "mesh_textured": "area",
+                                "unnormalized": "unnormalized"},
                    # scaled -> exact: the spread's peak (and the kernel falloff), the
                    # normalize-off terms and a sky texture's sun disc; the rest of the
                    # background stays as scaled (measured).
                    "exact": {"area_spread": "spread peak", "unnormalized": "unnormalized",
-                             "sky_sun": "sun irradiance"},
+                             "sky_sun": "sun irradiance", "mesh_textured": "triangle mean"},
                },
                "Emitter energy in the light tree: raw strength (the design note's 'before'), "
                "strength times each kernel's eval_fac scaling (upstream), or the peak of each "
-               "kernel's full evaluation (area spread, normalize off, a sky's sun disc)."),
+               "kernel's full evaluation (area spread, normalize off, a sky's sun disc, "
+               "textured emission per triangle)."),
         Socket("background_energy", ("mean", "sin_theta"), "sin_theta",
                {"mean": {"background": "L"}},
                "Average radiance of the world map: plain pixel mean or sin θ (solid-angle) "

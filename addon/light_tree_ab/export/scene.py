@@ -260,6 +260,8 @@ class _Exporter:
                 shader = shaders[part.slot] if part.slot < len(shaders) else None
                 if shader is not None and self._shaders_emissive(slots[part.slot]):
                     self.kinds.add("mesh")
+                    if self._shaders[slots[part.slot].as_pointer()][1].emission_varies:
+                        self.kinds.add("mesh_textured")
                 name = self._object_name(f"{ob.name}.{part.slot}.{'smooth' if part.smooth else 'flat'}")
                 self.doc.element("object", name=name, **object_attrs)
                 state: dict[str, Any] = {"object": name,

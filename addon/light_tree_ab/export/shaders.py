@@ -189,6 +189,9 @@ class Graph:
     links: list[tuple[str, str]] = field(default_factory=list)
     spatially_varying: bool = False   # decides whether a world keeps its importance map
     emissive: bool = False            # has an emission closure (a mesh light, if a material)
+    # Its emission is not a constant (Shader::estimate_emission): a linked colour or strength of
+    # an Emission node, or a Principled BSDF's emission; `exact` evaluates it per triangle.
+    emission_varies: bool = False
 
 
 class ShaderGraphExporter:
@@ -322,6 +325,8 @@ class ShaderGraphExporter:
         if xml_type == "emission" or (xml_type == "principled_bsdf" and (
                 attrs.get("emission_strength", 1.0) != 0.0)):
             self.graph.emissive = True
+            self.graph.emission_varies |= xml_type == "principled_bsdf" or any(
+                dst in (f"{name} color", f"{name} strength") for _, dst in self.graph.links)
         return name
 
     def _param(self, b_node: Any, prop: str, spec: Optional[tuple]) -> Any:
