@@ -322,16 +322,18 @@ def test_guided_sky_sun(vector, guided):
     assert not guided_sky_sun(Graph(two, []))
 
 
-@pytest.mark.parametrize("textured", [False, True])
-def test_mesh_textured_kind(scene, tmp_path, textured):
-    """A mesh light whose Emission colour is linked (a texture) is `mesh_textured`, which `exact`
-    weighs triangle by triangle; a constant Emission is only `mesh`."""
+@pytest.mark.parametrize("colour", ["constant", "blackbody", "checker"])
+def test_mesh_textured_kind(scene, tmp_path, colour):
+    """A mesh light whose Emission colour is a texture is `mesh_textured`, which `exact` weighs
+    triangle by triangle; a constant colour, or a Blackbody of fixed temperature (which Cycles
+    folds into a constant), is only `mesh`."""
+    textured = colour == "checker"
     mat, tree = _material("Glow")
     em = tree.nodes.new("ShaderNodeEmission")
     tree.links.new(em.outputs["Emission"], tree.nodes["Output"].inputs["Surface"])
-    if textured:
-        checker = tree.nodes.new("ShaderNodeTexChecker")
-        tree.links.new(checker.outputs["Color"], em.inputs["Color"])
+    if colour != "constant":
+        source = tree.nodes.new("ShaderNodeTexChecker" if textured else "ShaderNodeBlackbody")
+        tree.links.new(source.outputs["Color"], em.inputs["Color"])
     bpy.ops.mesh.primitive_plane_add(size=1.0, location=(0, 0, 2))
     bpy.context.active_object.data.materials.append(mat)
     kinds = _export(scene, tmp_path).light_kinds

@@ -189,8 +189,9 @@ class Graph:
     links: list[tuple[str, str]] = field(default_factory=list)
     spatially_varying: bool = False   # decides whether a world keeps its importance map
     emissive: bool = False            # has an emission closure (a mesh light, if a material)
-    # Its emission is not a constant (Shader::estimate_emission): a linked colour or strength of
-    # an Emission node, or a Principled BSDF's emission; `exact` evaluates it per triangle.
+    # Its emission is not a constant (Shader::estimate_emission after constant folding): an
+    # Emission node's colour or strength linked from a texture or a spatially varying node, or a
+    # Principled BSDF's emission; `exact` evaluates it per triangle.
     emission_varies: bool = False
 
 
@@ -325,8 +326,14 @@ class ShaderGraphExporter:
         if xml_type == "emission" or (xml_type == "principled_bsdf" and (
                 attrs.get("emission_strength", 1.0) != 0.0)):
             self.graph.emissive = True
-            self.graph.emission_varies |= xml_type == "principled_bsdf" or any(
-                dst in (f"{name} color", f"{name} strength") for _, dst in self.graph.links)
+            # Cycles folds constant subgraphs (a Blackbody of fixed temperature, an RGB node)
+            # into constants before it estimates the emission, so a link counts only where a
+            # texture or a spatially varying node has been exported (its inputs are, by now).
+            linked = any(dst in (f"{name} color", f"{name} strength")
+                         for _, dst in self.graph.links)
+            varying = any(kind.endswith("_texture") or NODES[kind]["spatially_varying"]
+                          for kind, _, _ in self.graph.nodes)
+            self.graph.emission_varies |= xml_type == "principled_bsdf" or (linked and varying)
         return name
 
     def _param(self, b_node: Any, prop: str, spec: Optional[tuple]) -> Any:
