@@ -476,9 +476,11 @@ def _save_png(fig, path: Path) -> None:
 
 
 # -- light-tree build time against emitter count --------------------------------------------
-def build_time_scene(n: int, emissive: bool, path: Path) -> Path:
+def build_time_scene(n: int, emissive: bool, path: Path, textured: bool = False) -> Path:
     """n separate emissive triangles in a grid facing a floor, 8×8 camera; with `emissive`
-    off, the same triangles with a diffuse shader (no light at all)."""
+    off, the same triangles with a diffuse shader (no light at all). With `textured`, the
+    emission colour is a Checker texture in object space (not a constant: `exact` evaluates it
+    at 16 points of every triangle when it builds the tree)."""
     from light_tree_ab.export.xml_writer import CyclesXML, camera_look_at
     doc = CyclesXML()
     doc.element("integrator", max_bounce=0, use_adaptive_sampling=False)
@@ -487,7 +489,15 @@ def build_time_scene(n: int, emissive: bool, path: Path) -> Path:
                     nearclip=0.1, farclip=100.0)
     doc.shader("floor", [("diffuse_bsdf", "d", {"color": (0.6, 0.6, 0.6)})],
                [("d bsdf", "output surface")])
-    if emissive:
+    if emissive and textured:
+        doc.shader("tris", [("texture_coordinate", "coord", {}),
+                            ("checker_texture", "tex", {"color1": (1.0, 0.9, 0.8),
+                                                        "color2": (0.05, 0.05, 0.05),
+                                                        "scale": 1.5}),
+                            ("emission", "e", {"strength": 2.0})],
+                   [("coord object", "tex vector"), ("tex color", "e color"),
+                    ("e emission", "output surface")])
+    elif emissive:
         doc.shader("tris", [("emission", "e", {"color": (1.0, 0.9, 0.8), "strength": 2.0})],
                    [("e emission", "output surface")])
     else:
@@ -525,6 +535,8 @@ def run_build_time(argv: list[str]) -> Path:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--emitters", default=None, help="emissive triangle counts, e.g. 1000,10000")
     ap.add_argument("--repeats", type=int, default=None)
+    ap.add_argument("--textured", action="store_true",
+                    help="Checker-textured emission (exact then evaluates every triangle)")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args(argv)
     args.emitters = args.emitters or ("1000,10000" if args.quick else "1000,10000,100000")
@@ -550,7 +562,7 @@ def run_build_time(argv: list[str]) -> Path:
                unit="render", file=sys.stderr, dynamic_ncols=True)
     with tempfile.TemporaryDirectory(prefix=".bench-", dir=out) as tmp:
         for n in counts:
-            on = build_time_scene(n, True, Path(tmp) / f"on-{n}.xml")
+            on = build_time_scene(n, True, Path(tmp) / f"on-{n}.xml", args.textured)
             off = build_time_scene(n, False, Path(tmp) / f"off-{n}.xml")
             walls = {lab: {"on": [], "off": [], "rt_on": [], "rt_off": []}
                      for lab, _b, _v in settings}
@@ -577,7 +589,7 @@ def run_build_time(argv: list[str]) -> Path:
                              "render_time_diff_s": float(np.median(rt)) if rt else math.nan})
     bar.close()
     md = [f"Light-tree build: whole-process wall time of a 1-sample 8x8 render with N emissive "
-          f"triangles minus the same scene with a diffuse shader instead (median of "
+          f"triangles{' (Checker-textured emission)' if args.textured else ''} minus the same scene with a diffuse shader instead (median of "
           f"{args.repeats} paired runs, [min, max] of the differences); the last column is the "
           f"same difference of the 'Render time' the patched binary prints\n",
           "| emitters | variant | wall, emissive (s) | wall, diffuse (s) | build (s) [min, max] "
