@@ -54,11 +54,15 @@ def per_sample_time(binary: Path, scene: Path, lo: int, hi: int, tmp: Path,
 def geometric_mean_ci(ratios: list[float]) -> tuple[float, float, float]:
     """Geometric mean of the ratios and its 95 % confidence interval (normal quantile for
     many pairs, Student's t for few), from the mean and spread of the log ratios."""
+    if not ratios or min(ratios) <= 0:
+        # A non-positive per-sample time (the differencing lost to noise) has no logarithm.
+        return math.nan, math.nan, math.nan
     logs = [math.log(r) for r in ratios]
     mean = statistics.fmean(logs)
     if len(logs) < 2:
         return math.exp(mean), math.nan, math.nan
-    # Two-sided 97.5 % quantiles of Student's t for 1..29 degrees of freedom, then ~normal.
+    # 97.5th percentiles (a two-sided 95 % interval) of Student's t for 1..29 degrees of
+    # freedom, then the normal's.
     t975 = [12.71, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
             2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
             2.060, 2.056, 2.052, 2.048, 2.045]

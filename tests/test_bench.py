@@ -151,3 +151,15 @@ def test_build_time_quick(tmp_path, patched, unpatched):
         assert float(r["wall_on_s"]) > 0 and float(r["wall_off_s"]) > 0
     assert (tmp_path / "build_time.png").read_bytes()[:4] == b"\x89PNG"
     assert "| emitters | variant |" in (tmp_path / "build_time.md").read_text()
+
+
+def test_overhead_geometric_mean_ci():
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    from bench_overhead import geometric_mean_ci
+    assert geometric_mean_ci([2.0, 2.0, 2.0]) == pytest.approx((2.0, 2.0, 2.0))
+    mean, lo, hi = geometric_mean_ci([1.0, 4.0])
+    # exp of the log mean, t(1 dof) = 12.71 times the log spread / sqrt(2).
+    assert mean == pytest.approx(2.0)
+    assert lo == pytest.approx(2.0 / math.exp(12.71 * math.log(4.0) / math.sqrt(2) / math.sqrt(2)))
+    assert hi == pytest.approx(2.0 * math.exp(12.71 * math.log(4.0) / math.sqrt(2) / math.sqrt(2)))
+    assert all(math.isnan(v) for v in geometric_mean_ci([1.0, -0.5]))

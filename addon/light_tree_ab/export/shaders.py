@@ -329,6 +329,8 @@ class ShaderGraphExporter:
             # Cycles folds constant subgraphs (a Blackbody of fixed temperature, an RGB node)
             # into constants before it estimates the emission, so a link counts only where a
             # texture or a spatially varying node has been exported (its inputs are, by now).
+            # Any such node of the graph counts, also one that feeds only a BSDF: an
+            # over-approximation, which lets a toggle be rendered that changes nothing.
             linked = any(dst in (f"{name} color", f"{name} strength")
                          for _, dst in self.graph.links)
             varying = any(kind.endswith("_texture") or NODES[kind]["spatially_varying"]
