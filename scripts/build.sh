@@ -4,7 +4,8 @@
 #   build/patched/bin/cycles     the base with cycles_patch/series applied (+ its GoogleTests)
 # Idempotent: source trees are re-made only when BASE or the series changed; ninja + ccache do
 # the rest. Environment: CYCLES_BASE_SOURCE (own Blender v4.3.2 tree), BUILD_DIR (default build),
-# LTAB_CACHE (tarball/ccache cache), LTAB_SKIP_DEPS=1 (do not apt-get).
+# LTAB_CACHE (tarball/ccache cache), LTAB_SKIP_DEPS=1 (do not apt-get), CMAKE_ARGS (extra CMake
+# flags for both builds, split at spaces, e.g. CMAKE_ARGS=-DPYTHON_VERSION=3.13 on trixie).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$here/build}
@@ -47,6 +48,12 @@ for opt in WITH_CYCLES_EMBREE WITH_CYCLES_OSL WITH_CYCLES_PATH_GUIDING WITH_CYCL
   cmake_flags+=("-D$opt=OFF")
 done
 
+# Extra flags from the user, after ours so that they win; a change re-configures (the stamp).
+read -ra extra_flags <<<"${CMAKE_ARGS:-}"
+default_key=$(printf '%s\n' "${cmake_flags[@]}")
+cmake_flags+=("${extra_flags[@]}")
+flags_key=$(printf '%s\n' "${cmake_flags[@]}")
+
 series_tests() {
   (cd "$here/cycles_patch" && grep -v '^\s*#' series | xargs cat) |
     sed -n 's#^+++ b/intern/cycles/test/\([a-z0-9_]*_test\)\.cpp$#cycles_\1#p' | sort -u
@@ -62,10 +69,14 @@ for variant in unpatched patched; do
   # The series' own GoogleTests: every intern/cycles/test/*_test.cpp a patch adds is one
   # executable bin/tests/cycles_<name>_test (WITH_TESTS_SINGLE_BINARY=OFF).
   [ $variant = patched ] && targets+=($(series_tests | sed 's#^#bin/tests/#'))
-  if [ ! -f "$bdir/build.ninja" ]; then
-    echo "build: configuring $variant"
+  # A build configured before the stamp existed was configured with the default flags.
+  configured=$(cat "$bdir/.ltab-cmake-flags" 2>/dev/null || printf '%s' "$default_key")
+  if [ ! -f "$bdir/build.ninja" ] || [ "$configured" != "$flags_key" ]; then
+    echo "build: configuring $variant${CMAKE_ARGS:+ (CMAKE_ARGS: $CMAKE_ARGS)}"
+    mkdir -p "$bdir"
     cmake -S "$build/src/$variant" -B "$bdir" "${cmake_flags[@]}" > "$bdir.configure.log" 2>&1 ||
       { tail -40 "$bdir.configure.log" >&2; echo "build: cmake configure of $variant failed (log: $bdir.configure.log)" >&2; exit 1; }
+    printf '%s' "$flags_key" > "$bdir/.ltab-cmake-flags"
   fi
   echo "build: ninja ${targets[*]} ($variant)"
   ninja -C "$bdir" "${targets[@]}"

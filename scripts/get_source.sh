@@ -7,8 +7,8 @@
 #
 # The machine's apt setup is never edited: the sources list, lists, cache and archive folders all
 # live under the cache folder. The Debian mirror is taken from the machine's own apt sources
-# (override with DEBIAN_MIRROR). Apt's exit code is not trusted (the .dsc of this version 404s);
-# the tarball's sha256 is the only judge.
+# (scripts/debian_mirror.sh; override with DEBIAN_MIRROR). Apt's exit code is not trusted (the
+# .dsc of this version 404s); the tarball's sha256 is the only judge.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 dest=${1:?usage: get_source.sh DEST}
@@ -39,15 +39,8 @@ verify() { echo "$sha256  $1" | sha256sum --check --status; }
 mkdir -p "$cache"
 tar_path=$cache/$tarball
 if [ ! -f "$tar_path" ] || ! verify "$tar_path"; then
-  mirror=${DEBIAN_MIRROR:-}
-  if [ -z "$mirror" ]; then
-    # The first Debian archive URI the machine already uses (deb822 or one-line format).
-    mirror=$(cat /etc/apt/sources.list.d/*.sources 2>/dev/null |
-             sed -n 's/^URIs:[[:space:]]*\([^[:space:]]*\/debian\)$/\1/p' | head -n1)
-    [ -n "$mirror" ] || mirror=$(cat /etc/apt/sources.list /etc/apt/sources.list.d/*.list 2>/dev/null |
-             awk '$1=="deb"{for(i=2;i<=NF;i++) if ($i ~ /\/debian\/?$/) {print $i; exit}}')
-    [ -n "$mirror" ] || die "no Debian mirror found in /etc/apt; set DEBIAN_MIRROR=URL"
-  fi
+  # The machine's own mirror (deb822 or one-line sources), or DEBIAN_MIRROR; a one-line error if none.
+  mirror=$("$here/scripts/debian_mirror.sh") || exit 1
   apt_dir=$cache/apt
   mkdir -p "$apt_dir/lists/partial" "$apt_dir/cache/archives/partial" "$apt_dir/parts" "$apt_dir/dl"
   echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] $mirror $suite main" \

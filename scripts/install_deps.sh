@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Install the Debian bookworm packages the standalone Cycles build and the Python side need.
-# Idempotent: dpkg-query first, apt-get only for what is missing. Needs root (as CI is).
+# Install the Debian packages the standalone Cycles build, the bundle and the Python side need.
+# The same names serve bookworm (12) and trixie (13); on trixie, Blender's CMake also needs
+# CMAKE_ARGS=-DPYTHON_VERSION=3.13 (README, "Build"). Idempotent: dpkg-query first, apt-get
+# only for what is missing. Needs root (as CI is).
 set -euo pipefail
-pkgs=(cmake ninja-build ccache g++ pkg-config xz-utils patch
+pkgs=(make cmake ninja-build ccache g++ pkg-config xz-utils patch patchelf libfreetype-dev
       libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libtbb-dev libpugixml-dev
       libjpeg-dev libpng-dev libtiff-dev zlib1g-dev libzstd-dev libepoxy-dev python3-dev
       libboost-dev libboost-filesystem-dev libboost-regex-dev libboost-thread-dev
