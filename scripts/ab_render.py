@@ -9,8 +9,11 @@ side-by-side PNG.
 
 With the `bpy` module (the project's venv) the .blend is the first argument; inside Blender it
 is the file Blender opened (a first argument, if given, is opened instead). Default variants:
-every non-default value of every socket. Errors are one line on stderr, exit status 1; files of
-an earlier run are replaced only by complete new ones.
+every non-default value of every socket. The binary: --binary, else the lookup of the add-on
+(an installed Light Tree A/B's Preferences path and bundled binary, the project build, PATH).
+Errors are one line on stderr, exit status 1, checked before anything renders (numpy,
+OpenImageIO and matplotlib first); files of an earlier run are replaced only by complete new
+ones.
 """
 from __future__ import annotations
 
@@ -22,7 +25,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 
 import bpy  # noqa: E402
 
-from light_tree_ab import ab_blend, runner, variants  # noqa: E402
+# Nothing here imports numpy, OpenImageIO or matplotlib: main() checks them first.
+from light_tree_ab import optional_imports, runner, variants  # noqa: E402
 
 
 def _arguments() -> list[str]:
@@ -46,7 +50,8 @@ def parse(argv: list[str]) -> argparse.Namespace:
                     help="output folder (default: results/ab/<blend name>)")
     ap.add_argument("--percentage", type=int, default=None,
                     help="render at this percentage of the scene's resolution")
-    ap.add_argument("--binary", type=Path, default=runner.default_binary())
+    ap.add_argument("--binary", type=Path, default=None,
+                    help="the patched Cycles (default: the add-on's lookup, see above)")
     return ap.parse_args(argv)
 
 
@@ -63,11 +68,13 @@ def _open(blend: Path) -> None:
 def main(argv: list[str]) -> int:
     args = parse(argv)
     try:
+        optional_imports.require("ab_render.py", optional_imports.AB)
+        from light_tree_ab import ab_blend, preferences
         requested = (variants.parse_assignments(" ".join(args.variants)) if args.variants
                      else {name: list(s.values) for name, s in variants.SOCKETS.items()})
         if min(args.samples, args.seeds, args.reference_samples) < 1:
             raise ValueError("--samples, --seeds and --reference-samples must be at least 1")
-        runner.check_binary(args.binary)
+        binary = runner.check_binary(args.binary) if args.binary else preferences.binary()
         if args.blend is not None:
             _open(args.blend.resolve())
         if args.percentage is not None:
@@ -77,10 +84,10 @@ def main(argv: list[str]) -> int:
         source = Path(bpy.data.filepath).name if bpy.data.filepath else "untitled"
         out = args.out or runner.REPO_ROOT / "results" / "ab" / Path(source).stem
         done = ab_blend.run(bpy.context.evaluated_depsgraph_get(), out, requested,
-                            args.samples, args.seeds, args.reference_samples, args.binary,
-                            source, progress=lambda text: print(f"ab_render: {text}",
-                                                                flush=True))
-    except (runner.RenderError, ValueError, OSError) as e:
+                            args.samples, args.seeds, args.reference_samples, binary, source,
+                            progress=lambda p: print(f"ab_render: [{p.done}/{p.total}] {p.text}",
+                                                     flush=True))
+    except (runner.RenderError, ValueError, OSError, ImportError) as e:
         print(f"ab_render: error: {e}", file=sys.stderr)
         return 1
     for warning in done.export.warnings:

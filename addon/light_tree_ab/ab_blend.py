@@ -1,23 +1,32 @@
 """The A/B of a Blender scene: export its evaluated depsgraph, render the variants, write the
-report. Shared by `scripts/ab_render.py` (headless) and the add-on's A/B operator. Needs `bpy`
-only through the depsgraph it is given.
+report. Shared by `scripts/ab_render.py` (headless) and the add-on's A/B operator (which
+exports on Blender's main thread and renders in a worker thread: `render()` needs no `bpy`).
+
+A run works in a staging folder inside the output folder and moves its files into place only
+when everything is written: a failed or cancelled run leaves the files of the earlier run as
+they were, all of them consistent with its report.
 """
 from __future__ import annotations
 
 import os
+import shutil
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Optional
 
 from . import ab, report, runner
-from .export.scene import ExportResult, export_depsgraph
+from .background_job import Progress
+
+STAGING_PREFIX = ".ltab-ab-"
 
 
 @dataclass
 class ABOutput:
     result: ab.ABResult
-    export: ExportResult
-    files: dict[str, Path]
+    export: Any                     # export.scene.ExportResult
+    files: dict[str, Path]          # report.json, report.md, side_by_side.png, in the output folder
+    seed0: list[Path]               # each variant's seed-0 EXR, in the output folder
 
 
 def check_output_folder(out: Path) -> None:
@@ -30,15 +39,77 @@ def check_output_folder(out: Path) -> None:
         raise runner.RenderError(f"output folder is not writable: {out}")
 
 
+class Staging:
+    """A hidden folder in `out` that becomes the run's files on `commit()`. Cached references
+    are hard-linked in, so that the run finds them; files it makes get the user's umask on
+    commit (atomic writes start from mkstemp's 0600)."""
+
+    def __init__(self, out: Path) -> None:
+        check_output_folder(out)
+        self.out = out
+        self.dir = Path(tempfile.mkdtemp(prefix=STAGING_PREFIX, dir=out))
+        for ref in out.glob("reference-*.exr"):
+            try:
+                os.link(ref, self.dir / ref.name)
+            except OSError:   # a file system without hard links
+                shutil.copy2(ref, self.dir / ref.name)
+        # A file made the ordinary way carries the mode the user's umask gives.
+        probe = self.dir / ".mode"
+        probe.touch()
+        self._mode = probe.stat().st_mode & 0o777
+        probe.unlink()
+
+    def final(self, path: Path) -> Path:
+        return self.out / path.relative_to(self.dir)
+
+    def commit(self) -> None:
+        for path in sorted(self.dir.iterdir()):
+            if path.is_file():
+                path.chmod(self._mode)
+                os.replace(path, self.final(path))
+        self.discard()
+
+    def discard(self) -> None:
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def export_scene(depsgraph: Any, staging: Staging) -> Any:
+    """Blender's part (main thread): the evaluated depsgraph as Cycles XML in the staging folder."""
+    from .export.scene import export_depsgraph
+    return export_depsgraph(depsgraph, staging.dir / "scene.xml")
+
+
+def render(exported: Any, staging: Staging, requested: dict[str, list[str]], samples: int,
+           seeds: int, reference_samples: int, binary: Path, source: str,
+           progress: Optional[Callable[[Progress], None]] = None,
+           cancel: Optional[Callable[[], bool]] = None) -> ABOutput:
+    """Render, compare and report (no `bpy`), then commit the staging folder."""
+    job = ab.ABJob(exported.path, staging.dir, exported.light_kinds, requested, samples, seeds,
+                   reference_samples, binary)
+    assignments, _ = ab.plan(requested, exported.light_kinds)
+    # Steps: the reference unless cached, every variant × seed, then the report.
+    total = (not ab.reference_path(job).exists()) + seeds * len(assignments) + 1
+    steps = iter(range(total))
+    report_progress = progress or (lambda p: None)
+    result = ab.run(job, lambda text: report_progress(Progress(next(steps), total, text)), cancel)
+    report_progress(Progress(total - 1, total, "writing the report"))
+    files = report.write(result, source, exported.warnings)
+    staging.commit()
+    report_progress(Progress(total, total, "done"))
+    return ABOutput(result, exported, {k: staging.final(p) for k, p in files.items()},
+                    [staging.final(v.files[0]) for v in result.variants])
+
+
 def run(depsgraph: Any, out: Path, requested: dict[str, list[str]], samples: int, seeds: int,
         reference_samples: int, binary: Path, source: str,
-        progress: Optional[Callable[[str], None]] = None,
+        progress: Optional[Callable[[Progress], None]] = None,
         cancel: Optional[Callable[[], bool]] = None) -> ABOutput:
+    """Export and render in one go (the headless script)."""
     runner.check_binary(binary)
-    check_output_folder(out)
-    exported = export_depsgraph(depsgraph, out / "scene.xml")
-    job = ab.ABJob(exported.path, out, exported.light_kinds, requested, samples, seeds,
-                   reference_samples, binary)
-    result = ab.run(job, progress, cancel)
-    files = report.write(result, source, exported.warnings)
-    return ABOutput(result, exported, files)
+    staging = Staging(out)
+    try:
+        exported = export_scene(depsgraph, staging)
+        return render(exported, staging, requested, samples, seeds, reference_samples, binary,
+                      source, progress, cancel)
+    finally:
+        staging.discard()

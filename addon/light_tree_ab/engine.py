@@ -13,7 +13,7 @@ from pathlib import Path
 
 import bpy
 
-from . import properties, runner
+from . import optional_imports, properties, runner
 
 
 class LightTreeABRenderEngine(bpy.types.RenderEngine):
@@ -23,13 +23,13 @@ class LightTreeABRenderEngine(bpy.types.RenderEngine):
     bl_use_postprocess = True
 
     def render(self, depsgraph: bpy.types.Depsgraph) -> None:
-        # Imported here: the exporter needs numpy, registering the add-on does not.
-        from .export import settings as export_settings
-        from .export.scene import export_depsgraph
-
         scene = depsgraph.scene
         settings = scene.light_tree_ab
         try:
+            # Imported here: the exporter needs numpy, registering the add-on does not.
+            optional_imports.require("Rendering with Cycles Light Tree A/B", optional_imports.EXPORT)
+            from .export import settings as export_settings
+            from .export.scene import export_depsgraph
             binary = properties.binary_path(settings)
             with tempfile.TemporaryDirectory(prefix="ltab-render-") as tmp:
                 self.update_stats("", "Light Tree A/B: exporting")
@@ -47,7 +47,7 @@ class LightTreeABRenderEngine(bpy.types.RenderEngine):
                 self._write_result(done.output, exported.width, exported.height)
                 if done.render_time is not None:
                     self.update_stats("", f"Light Tree A/B: render time {done.render_time:.2f} s")
-        except (runner.RenderError, ValueError, OSError) as e:
+        except (runner.RenderError, ValueError, OSError, ImportError) as e:
             if not self.test_break():
                 self.report({'ERROR'}, str(e))
 

@@ -1,65 +1,183 @@
 """Operators: the A/B of the current scene (what `scripts/ab_render.py` does headless, then the
-pictures opened as Blender images) and re-asking the binary for its variant values.
+side-by-side shown in an Image Editor) and re-asking the binary for its variant values.
+
+The A/B runs modal: the scene is exported on the main thread (it reads the depsgraph), then
+the renders, metrics and report run in a worker thread (background_job.py) while a timer
+copies their progress to the status bar and the panel. Esc cancels: the running render is
+killed and the staging folder dropped, so the output folder keeps the earlier run's files.
+Called from a script (`bpy.ops.light_tree_ab.render_ab()`, no UI), it runs to the end before
+returning, the same way.
 """
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Optional
 
 import bpy
 
-from . import ab_blend, properties, runner
+from . import optional_imports, properties, runner
+from .background_job import BackgroundJob, Progress
+
+TIMER_INTERVAL = 0.25   # seconds between progress updates
+
+
+def _output_folder(context: bpy.types.Context) -> Path:
+    settings = context.scene.light_tree_ab
+    if not bpy.data.filepath and settings.ab_output.startswith("//"):
+        raise ValueError("save the .blend first, or choose an absolute output folder")
+    return Path(bpy.path.abspath(settings.ab_output or "//light_tree_ab/"))
 
 
 class LIGHTTREEAB_OT_render_ab(bpy.types.Operator):
-    """Render every ticked variant × seed with the patched Cycles and compare them"""
+    """Render every ticked variant × seed with the patched Cycles, in the background, and compare
+    them (Esc cancels)"""
     bl_idname = "light_tree_ab.render_ab"
     bl_label = "Render A/B"
     bl_options = {'REGISTER'}
 
-    def execute(self, context: bpy.types.Context) -> set[str]:
+    _job: Optional[BackgroundJob] = None
+    _timer: Optional[bpy.types.Timer] = None
+
+    @classmethod
+    def poll(cls, context: bpy.types.Context) -> bool:
+        return not context.window_manager.light_tree_ab_job.running
+
+    def _start(self, context: bpy.types.Context) -> BackgroundJob:
+        """Check, export (main thread) and start the worker; errors are one-line exceptions."""
+        optional_imports.require("Render A/B", optional_imports.AB)
+        from . import ab_blend
         settings = context.scene.light_tree_ab
-        wm = context.window_manager
-        out = Path(bpy.path.abspath(settings.ab_output or "//light_tree_ab/"))
-        if not bpy.data.filepath and settings.ab_output.startswith("//"):
-            self.report({'ERROR'}, "save the .blend first, or choose an absolute output folder")
-            return {'CANCELLED'}
-        total = 1 + settings.ab_seeds * (1 + sum(len(v) for v in
-                                                 properties.requested(settings).values()))
-        steps = iter(range(total + 1))
-        wm.progress_begin(0, total)
-
-        def progress(text: str) -> None:
-            wm.progress_update(next(steps, total))
-            print(f"Light Tree A/B: {text}")
-
+        out = _output_folder(context)
+        binary = properties.binary_path(settings)
+        requested = properties.requested(settings)
+        args = (settings.ab_samples, settings.ab_seeds, settings.ab_reference_samples, binary,
+                Path(bpy.data.filepath).name or "untitled")
+        staging = ab_blend.Staging(out)
         try:
-            done = ab_blend.run(context.evaluated_depsgraph_get(), out,
-                                properties.requested(settings), settings.ab_samples,
-                                settings.ab_seeds, settings.ab_reference_samples,
-                                properties.binary_path(settings),
-                                Path(bpy.data.filepath).name or "untitled", progress)
-        except (runner.RenderError, ValueError, OSError) as e:
+            exported = ab_blend.export_scene(context.evaluated_depsgraph_get(), staging)
+        except BaseException:
+            staging.discard()
+            raise
+
+        def work(progress, cancelled):
+            try:
+                return ab_blend.render(exported, staging, requested, *args, progress, cancelled)
+            finally:
+                staging.discard()   # after commit() it is gone already
+
+        return BackgroundJob(work).start()
+
+    def invoke(self, context: bpy.types.Context, event: bpy.types.Event) -> set[str]:
+        try:
+            self._job = self._start(context)
+        except (runner.RenderError, ValueError, OSError, ImportError) as e:
             self.report({'ERROR'}, str(e))
             return {'CANCELLED'}
-        finally:
-            wm.progress_end()
-        images = [done.files["png"]] + [v.files[0] for v in done.result.variants]
-        for path in images:
+        wm = context.window_manager
+        wm.light_tree_ab_job.running = True
+        self._timer = wm.event_timer_add(TIMER_INTERVAL, window=context.window)
+        wm.modal_handler_add(self)
+        self._show_progress(context, self._job.progress)
+        return {'RUNNING_MODAL'}
+
+    def modal(self, context: bpy.types.Context, event: bpy.types.Event) -> set[str]:
+        job = self._job
+        if event.type == 'ESC' and event.value == 'PRESS' and not job.cancelling:
+            job.cancel()
+            self._show_progress(context, job.progress)
+            return {'RUNNING_MODAL'}
+        if event.type != 'TIMER':
+            return {'PASS_THROUGH'}   # Blender stays usable meanwhile
+        if not job.finished:
+            self._show_progress(context, job.progress)
+            return {'PASS_THROUGH'}
+        self._end(context)
+        if job.error is not None:
+            cancelled = job.cancelling and isinstance(job.error, runner.RenderError)
+            self.report({'WARNING'} if cancelled else {'ERROR'},
+                        "A/B cancelled; the output folder keeps the earlier results"
+                        if cancelled else str(job.error))
+            return {'CANCELLED'}
+        self._finished(context, job.result)
+        return {'FINISHED'}
+
+    def execute(self, context: bpy.types.Context) -> set[str]:
+        """From a script: the same work, waited for."""
+        try:
+            job = self._start(context)
+        except (runner.RenderError, ValueError, OSError, ImportError) as e:
+            self.report({'ERROR'}, str(e))
+            return {'CANCELLED'}
+        job.join()
+        if job.error is not None:
+            self.report({'ERROR'}, str(job.error))
+            return {'CANCELLED'}
+        self._finished(context, job.result)
+        return {'FINISHED'}
+
+    def cancel(self, context: bpy.types.Context) -> None:
+        """Blender ends the operator (a file is loaded, Blender quits): stop the worker."""
+        if self._job is not None:
+            self._job.cancel()
+            self._job.join()
+        self._end(context)
+
+    def _show_progress(self, context: bpy.types.Context, progress: Progress) -> None:
+        state = context.window_manager.light_tree_ab_job
+        state.fraction = progress.fraction
+        state.text = ("cancelling…" if self._job.cancelling else
+                      f"{progress.done}/{progress.total}: {progress.text}")
+        if context.workspace is not None:
+            context.workspace.status_text_set(
+                f"Light Tree A/B {progress.fraction:.0%}, step {state.text}  —  Esc to cancel")
+        _redraw_panels(context)
+
+    def _end(self, context: bpy.types.Context) -> None:
+        wm = context.window_manager
+        if self._timer is not None:
+            wm.event_timer_remove(self._timer)
+            self._timer = None
+        wm.light_tree_ab_job.running = False
+        if context.workspace is not None:
+            context.workspace.status_text_set(None)
+        _redraw_panels(context)
+
+    def _finished(self, context: bpy.types.Context, done) -> None:
+        for path in [done.files["png"], *done.seed0]:
             bpy.data.images.load(str(path), check_existing=True).reload()
-        self._show(context, done.files["png"])
+        show_image(context, bpy.data.images[done.files["png"].name])
         for warning in done.export.warnings:
             self.report({'WARNING'}, warning)
         self.report({'INFO'}, f"A/B written to {done.files['md']}")
-        return {'FINISHED'}
 
-    @staticmethod
-    def _show(context: bpy.types.Context, png: Path) -> None:
-        """Show the side-by-side in an open Image Editor, if there is one."""
-        image = bpy.data.images.get(png.name)
-        for area in (context.screen.areas if context.screen else ()):
+
+def _redraw_panels(context: bpy.types.Context) -> None:
+    for window in context.window_manager.windows:
+        for area in window.screen.areas:
+            if area.type == 'PROPERTIES':
+                area.tag_redraw()
+
+
+def show_image(context: bpy.types.Context, image: bpy.types.Image) -> None:
+    """Show `image` in an Image Editor: an open one, else a new window with one (as Blender
+    shows a render)."""
+    wm = context.window_manager
+    for window in wm.windows:
+        for area in window.screen.areas:
             if area.type == 'IMAGE_EDITOR':
                 area.spaces.active.image = image
-                break
+                return
+    if context.window is None or bpy.app.background:
+        return
+    count = len(wm.windows)
+    with context.temp_override(window=context.window):
+        bpy.ops.wm.window_new()
+    if len(wm.windows) == count:
+        return
+    window = wm.windows[-1]
+    area = max(window.screen.areas, key=lambda a: a.width * a.height)
+    area.type = 'IMAGE_EDITOR'
+    area.spaces.active.image = image
 
 
 class LIGHTTREEAB_OT_refresh_values(bpy.types.Operator):

@@ -1,10 +1,16 @@
 """Scene settings of the add-on: `scene.light_tree_ab` (a PropertyGroup, as Cycles' own
-`scene.cycles`).
+`scene.cycles`), and the A/B's progress on the window manager (`light_tree_ab_job`).
 
 The variant enums list what the patched binary accepts (`runner.allowed_values()`, asked once
 per binary file and cached by its path and modification time), with `variants.SOCKETS` as the
 fallback while no binary is found and as the source of the descriptions. One enum per socket of
 that table, so a socket added there appears here without a second list.
+
+Enum item numbers are what a .blend stores. Blender's menus hand the picked item's number back
+through a float, exact only below 2**24 (a larger number comes back as a neighbour that
+matches no item, and the field goes blank): `enum_number()` is a hash of the value reduced
+modulo the largest prime below 2**24, stable whatever other values exist. Files saved by 0.1
+hold the old numbers (crc32 & 0x7FFFFFFF); `migrate_legacy_numbers()` maps them on load.
 """
 from __future__ import annotations
 
@@ -13,14 +19,24 @@ import zlib
 from pathlib import Path
 
 import bpy
-from bpy.props import BoolProperty, EnumProperty, IntProperty, PointerProperty, StringProperty
+from bpy.app.handlers import persistent
+from bpy.props import (BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty,
+                       StringProperty)
 from bpy.types import PropertyGroup
 
-from . import runner, variants
+from . import preferences, runner, variants
+
+ENUM_MODULUS = 16_777_213   # the largest prime below 2**24
 
 
-def _number(value: str) -> int:
-    """A stable enum number per value, so that a saved choice survives values being added."""
+def enum_number(value: str) -> int:
+    """A value's enum number: stable (a saved choice survives values being added) and below
+    2**24 (it survives Blender's menus)."""
+    return zlib.crc32(value.encode()) % ENUM_MODULUS
+
+
+def legacy_number(value: str) -> int:
+    """The number version 0.1 gave a value (and saved in .blend files)."""
     return zlib.crc32(value.encode()) & 0x7FFFFFFF
 
 
@@ -47,9 +63,9 @@ def clear_cache() -> None:
 
 
 def binary_path(settings: "LightTreeABSettings") -> Path:
-    """The patched binary to use; RenderError (naming the build command) when it is missing."""
-    path = Path(bpy.path.abspath(settings.binary)) if settings.binary else runner.default_binary()
-    return runner.check_binary(path)
+    """The patched binary to use (locate.py's order, the scene's path first); a RenderError
+    naming every place looked at when there is none."""
+    return preferences.binary(settings.binary)
 
 
 def assignment(settings: "LightTreeABSettings") -> dict[str, str]:
@@ -76,17 +92,18 @@ def _enum_items(socket: str):
 @functools.lru_cache(maxsize=64)
 def _items(values: tuple[str, ...], default: str) -> list[tuple[str, str, str, int]]:
     return [(v, v + (" (default, upstream)" if v == default else ""),
-             f"{v}" + (": upstream 4.3 behaviour" if v == default else ""), _number(v))
+             f"{v}" + (": upstream 4.3 behaviour" if v == default else ""), enum_number(v))
             for v in values]
 
 
 def _variant_properties() -> dict[str, object]:
     props: dict[str, object] = {}
     for name, spec in variants.SOCKETS.items():
-        props[name] = EnumProperty(name=name.replace("_", " ").title(), description=spec.doc,
-                                   items=_enum_items(name), default=_number(spec.default))
+        label = spec.label or name.replace("_", " ").title()
+        props[name] = EnumProperty(name=label, description=spec.doc,
+                                   items=_enum_items(name), default=enum_number(spec.default))
         props[f"ab_{name}"] = BoolProperty(
-            name=name.replace("_", " ").title(), default=True,
+            name=label, default=True,
             description=f"Render every value of {name} in the A/B")
     return props
 
@@ -94,8 +111,9 @@ def _variant_properties() -> dict[str, object]:
 class LightTreeABSettings(PropertyGroup):
     binary: StringProperty(
         name="Patched Cycles", subtype="FILE_PATH", default="",
-        description="The patched standalone Cycles binary (empty: the project's build, "
-                    "build/patched/bin/cycles; build it with `make build`)")
+        description="This scene's patched standalone Cycles binary, overriding the add-on's "
+                    "Preferences (empty: the Preferences path, else the bundled binary, else the "
+                    "project's build, else `cycles` on PATH)")
     ab_samples: IntProperty(name="Samples", default=16, min=1, soft_max=4096,
                             description="Samples per pixel of each A/B render")
     ab_seeds: IntProperty(name="Seeds", default=4, min=1, soft_max=64,
@@ -108,13 +126,45 @@ class LightTreeABSettings(PropertyGroup):
     __annotations__.update(_variant_properties())  # noqa: F821  (the class body's annotations)
 
 
+class LightTreeABJob(PropertyGroup):
+    """The running A/B as the panel shows it (set by the operator's timer)."""
+    running: BoolProperty(name="Running", default=False)
+    fraction: FloatProperty(name="Progress", subtype="FACTOR", min=0.0, max=1.0)
+    text: StringProperty(name="Step")
+
+
+@persistent
+def migrate_legacy_numbers(_file: object = None) -> None:
+    """Give every scene's stored 0.1 enum numbers (which match no item now) their values."""
+    for scene in bpy.data.scenes:
+        stored = scene.get("light_tree_ab")
+        if stored is None:
+            continue
+        for name, spec in variants.SOCKETS.items():
+            number = stored.get(name)
+            current = {enum_number(v) for v in spec.values}
+            legacy = {legacy_number(v): v for v in spec.values}
+            if isinstance(number, int) and number not in current and number in legacy:
+                stored[name] = enum_number(legacy[number])
+
+
 def register() -> None:
     bpy.utils.register_class(LightTreeABSettings)
+    bpy.utils.register_class(LightTreeABJob)
     bpy.types.Scene.light_tree_ab = PointerProperty(type=LightTreeABSettings,
                                                     name="Light Tree A/B")
+    bpy.types.WindowManager.light_tree_ab_job = PointerProperty(type=LightTreeABJob)
+    bpy.app.handlers.load_post.append(migrate_legacy_numbers)
+    try:   # the file already open when the add-on is enabled
+        migrate_legacy_numbers()
+    except AttributeError:   # bpy.data is not accessible while Blender starts up
+        pass
 
 
 def unregister() -> None:
+    bpy.app.handlers.load_post.remove(migrate_legacy_numbers)
+    del bpy.types.WindowManager.light_tree_ab_job
     del bpy.types.Scene.light_tree_ab
+    bpy.utils.unregister_class(LightTreeABJob)
     bpy.utils.unregister_class(LightTreeABSettings)
     clear_cache()

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import bpy
 
-from . import properties, runner, variants
+from . import locate, optional_imports, preferences, properties, variants
 from .engine import LightTreeABRenderEngine
 
 CYCLES_LIGHTS_PANEL = "CYCLES_RENDER_PT_sampling_lights"
@@ -29,16 +29,13 @@ class LIGHTTREEAB_PT_variants(bpy.types.Panel):
         layout.use_property_split = True
         layout.use_property_decorate = False
         settings = context.scene.light_tree_ab
+        job = context.window_manager.light_tree_ab_job
 
-        layout.prop(settings, "binary")
+        layout.prop(settings, "binary", text="Binary Override")
         try:
             properties.binary_path(settings)
-        except runner.RenderError as e:
-            box = layout.box()
-            box.alert = True
-            box.label(text="Patched Cycles not found", icon='ERROR')
-            box.label(text=f"Build it with `{runner.BUILD_HINT}` in the project folder")
-            box.label(text=str(e).split(" (")[0])
+        except locate.BinaryNotFound as e:
+            preferences.draw_not_found(layout, e)
 
         col = layout.column(heading="Variant")
         for name in variants.SOCKETS:
@@ -54,7 +51,14 @@ class LIGHTTREEAB_PT_variants(bpy.types.Panel):
         col = layout.column(heading="Compare")
         for name in variants.SOCKETS:
             col.prop(settings, f"ab_{name}")
-        layout.operator("light_tree_ab.render_ab", icon='RENDER_STILL')
+        if job.running:
+            layout.progress(factor=job.fraction, type='BAR', text=job.text)
+            layout.label(text="Esc cancels the A/B", icon='INFO')
+        else:
+            absent = optional_imports.absent_without_import(optional_imports.AB)
+            if absent:
+                layout.label(text=f"Render A/B needs {', '.join(absent)}", icon='ERROR')
+            layout.operator("light_tree_ab.render_ab", icon='RENDER_STILL')
 
 
 def register() -> None:

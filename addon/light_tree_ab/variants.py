@@ -23,6 +23,8 @@ class Socket:
     # "enum": the binary rejects unknown values and lists the allowed ones (probed by
     # `runner.allowed_values()`); "bool": written as false/true, which the XML reader parses.
     kind: str = "enum"
+    # The panel's label: short, it sits three panel levels deep in a narrow editor.
+    label: str = ""
 
 
 # Light kinds, as the exporters report them. "area_spread": an area light with spread < 180°;
@@ -59,16 +61,16 @@ SOCKETS: dict[str, Socket] = {
                "Emitter energy in the light tree: raw strength (the design note's 'before'), "
                "strength times each kernel's eval_fac scaling (upstream), or the peak of each "
                "kernel's full evaluation (area spread, normalize off, a sky's sun disc, "
-               "textured emission per triangle)."),
+               "textured emission per triangle).", label="Energy"),
         Socket("background_energy", ("mean", "sin_theta"), "sin_theta",
                {"mean": {"background": "L"}},
                "Average radiance of the world map: plain pixel mean or sin θ (solid-angle) "
-               "weighted (upstream)."),
+               "weighted (upstream).", label="World Energy"),
         Socket("light_tree_point_realign", ("false", "true"), "false",
                {"true": {"point_cluster": "realigned"}},
                "Kernel option: point the cone of a cluster of point lights at the shading point "
                "during traversal (the design note's open question); off upstream.",
-               kind="bool"),
+               kind="bool", label="Point Realign"),
     )
 }
 

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# `make extension`: dist/light_tree_ab-<version>-linux_x64.zip, built by Blender's own
+# `blender --command extension build` (Debian trixie's blender 4.3.2, in the root of
+# scripts/trixie_root.sh) from addon/light_tree_ab/ with the relocatable patched Cycles of
+# `make bundle` inside as cycles_bundle/. `extension validate` must pass on the source folder
+# and on the zip. The zip is written under a temporary name and renamed when complete.
+#
+#   scripts/extension.sh [BUNDLE_DIR] [DIST_DIR]   (defaults build/bundle/cycles_bundle, dist)
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+bundle=${1:-${BUILD_DIR:-$here/build}/bundle/cycles_bundle}
+dist=${2:-$here/dist}
+die() { echo "extension: $*" >&2; exit 1; }
+[ -x "$bundle/cycles" ] || die "no bundle at $bundle (run \`make bundle\`)"
+version=$(sed -n 's/^version = "\(.*\)"$/\1/p' "$here/addon/light_tree_ab/blender_manifest.toml")
+[ -n "$version" ] || die "no version in addon/light_tree_ab/blender_manifest.toml"
+name=light_tree_ab-$version-linux_x64.zip
+mkdir -p "$dist"
+out=$(mktemp -d "$dist/.build-XXXXXX")
+trap 'rm -rf "$out"' EXIT
+
+"$here/scripts/in_trixie.sh" --ro-bind "$bundle" /bundle --bind "$out" /out -- /bin/bash -c '
+  set -e
+  stage=/tmp/stage/light_tree_ab
+  mkdir -p /tmp/stage
+  cp -a /project/addon/light_tree_ab "$stage"
+  cp -a /bundle "$stage/cycles_bundle"
+  blender --command extension validate "$stage"
+  blender --command extension build --split-platforms --source-dir "$stage" --output-dir /out
+  blender --command extension validate /out/'"$name"'
+'
+[ -f "$out/$name" ] || die "blender did not write $name (it wrote: $(ls "$out"))"
+mv "$out/$name" "$dist/$name"
+echo "extension: $dist/$name ($(du -h "$dist/$name" | cut -f1))"
