@@ -5,7 +5,8 @@ VENV := .venv
 PY := $(VENV)/bin/python
 BUILD_DIR ?= $(CURDIR)/build
 
-.PHONY: all deps build venv test test-cpp test-py demo demo-xml scenes fidelity screenshot bench-overhead clean
+.PHONY: all deps build venv test test-cpp test-py demo demo-xml scenes fidelity screenshot bench-overhead clean \
+        bundle extension test-blender
 
 all: build venv
 
@@ -14,6 +15,21 @@ deps:
 
 build:
 	BUILD_DIR=$(BUILD_DIR) scripts/build.sh
+
+# The patched binary with every library it needs outside glibc, $ORIGIN runpaths (runs on
+# bookworm, trixie and newer), and the extension zip with it inside, built by Blender's own
+# `extension build` in a Debian trixie root (scripts/trixie_root.sh, cached outside the repo).
+BUNDLE_DIR := $(BUILD_DIR)/bundle/cycles_bundle
+bundle: build
+	scripts/bundle.sh $(BUILD_DIR)/patched/bin/cycles $(BUNDLE_DIR)
+
+extension: bundle
+	scripts/extension.sh $(BUNDLE_DIR) dist
+
+# The real client: Debian trixie's blender under Xvfb, the zip installed with Blender's own
+# command, the panel driven with xdotool (screenshots in results/test-blender/).
+test-blender: extension
+	scripts/test_blender.sh
 
 # Python 3.11 (bpy 4.3.0 is a cp311 wheel); the stamp re-installs when requirements change.
 $(VENV)/.stamp: requirements.txt

@@ -24,6 +24,12 @@ die() { echo "bundle: $*" >&2; exit 1; }
 [ -x "$binary" ] || die "no patched binary at $binary (run \`make build\` first)"
 command -v patchelf >/dev/null || die "patchelf is missing (apt install patchelf, or scripts/install_deps.sh)"
 
+# Up to date: the same binary, bundled by the same script.
+key="$(sha256sum "$binary" "$0" | cut -d' ' -f1 | tr '\n' ' ')"
+if [ -f "$dest/.ltab-key" ] && [ "$(cat "$dest/.ltab-key")" = "$key" ]; then
+  echo "bundle: $dest is up to date"; exit 0
+fi
+
 # glibc's own libraries, by soname stem.
 glibc='^(ld-linux-x86-64|libc|libm|libmvec|libpthread|libdl|librt|libresolv|libutil|libanl|libnsl|libBrokenLocale|libthread_db|libcrypt)\.so'
 
@@ -70,5 +76,6 @@ patchelf --set-rpath '$ORIGIN/lib' "$tmp/cycles"
 outside=$(ldd "$tmp/cycles" | awk '$2 == "=>" {print $1, $3}' | grep -Ev "$glibc" | grep -v " $tmp/lib/" || true)
 [ -z "$outside" ] || die "libraries resolved outside the bundle: $outside"
 
+printf '%s' "$key" > "$tmp/.ltab-key"
 rm -rf "$dest"; mv "$tmp" "$dest"
 echo "bundle: $dest ($(ls "$dest/lib" | wc -l) libraries, $(du -sh "$dest" | cut -f1))"

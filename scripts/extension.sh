@@ -16,9 +16,15 @@ version=$(sed -n 's/^version = "\(.*\)"$/\1/p' "$here/addon/light_tree_ab/blende
 [ -n "$version" ] || die "no version in addon/light_tree_ab/blender_manifest.toml"
 name=light_tree_ab-$version-linux_x64.zip
 mkdir -p "$dist"
+# Up to date: nothing in the add-on or the bundle is newer than the zip.
+if [ -f "$dist/$name" ] && [ -z "$(find "$here/addon/light_tree_ab" "$bundle" "$0" -newer "$dist/$name" \
+      -not -path '*/__pycache__*' -print -quit)" ]; then
+  echo "extension: $dist/$name is up to date"; exit 0
+fi
 out=$(mktemp -d "$dist/.build-XXXXXX")
 trap 'rm -rf "$out"' EXIT
 
+"$here/scripts/trixie_root.sh" >/dev/null
 "$here/scripts/in_trixie.sh" --ro-bind "$bundle" /bundle --bind "$out" /out -- /bin/bash -c '
   set -e
   stage=/tmp/stage/light_tree_ab

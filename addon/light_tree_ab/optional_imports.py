@@ -56,7 +56,7 @@ def absent_without_import(modules: Sequence[str]) -> list[str]:
 
 
 def message(what: str, modules: Sequence[str]) -> str:
-    names = " and ".join(modules)
+    names = " and ".join([", ".join(modules[:-1]), modules[-1]] if len(modules) > 1 else modules)
     return (f"{what} needs {names}, which Blender's Python ({sys.executable}) cannot import; "
             f"install: {install_command(modules)}")
 

@@ -1,0 +1,124 @@
+"""The extension and `scripts/ab_render.py` in Debian's real `blender -b`: the zip renders with
+nothing else on the machine, the headless A/B passes, and with numpy, OpenImageIO or
+matplotlib taken away from Blender's Python the script fails in one line with status 1 before
+rendering anything, while the add-on still registers."""
+from __future__ import annotations
+
+import json
+import os
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from blender_cli import blender
+from conftest import PROJECT, copy_blend
+
+AB_RENDER = PROJECT / "scripts" / "ab_render.py"
+FAST = ["--samples", "2", "--seeds", "2", "--reference-samples", "8", "--percentage", "20"]
+# Debian package -> the module Blender's Python then cannot import.
+MODULES = {"python3-numpy": "numpy", "python3-openimageio": "OpenImageIO",
+           "python3-matplotlib": "matplotlib"}
+
+
+def test_zip_renders_with_nothing_else_installed(installed, no_project_build, tmp_path):
+    """F12's code path (bpy.ops.render.render with the add-on's engine) in `blender -b`, the
+    binary found by the lookup alone: the bundle inside the installed extension."""
+    blend = copy_blend("point", tmp_path)
+    out = tmp_path / "f12.exr"
+    bundled = installed / "cycles_bundle" / "cycles"
+    executable_before = os.access(bundled, os.X_OK)
+    script = textwrap.dedent(f"""
+        import bpy
+        sc = bpy.context.scene
+        sc.render.engine = "LIGHT_TREE_AB"
+        sc.render.resolution_percentage = 20
+        sc.cycles.samples = 4
+        sc.render.image_settings.file_format = "OPEN_EXR"
+        sc.render.filepath = {str(out)!r}
+        bpy.ops.render.render(write_still=True)
+        """)
+    proc = blender(["-b", str(blend), "--python-expr", script])
+    assert out.is_file(), proc.stdout[-3000:]
+    assert out.stat().st_size > 1000
+    # Blender's installer unpacks with zipfile, which drops the executable bit; the add-on
+    # sets it at first use (locate.py). Printed for the record, asserted afterwards.
+    print(f"bundled binary executable right after install: {executable_before}")
+    assert os.access(bundled, os.X_OK)
+
+
+def test_ab_render_in_real_blender(installed, no_project_build, tmp_path):
+    blend = copy_blend("figure1", tmp_path)
+    out = tmp_path / "ab"
+    proc = blender(["-b", str(blend), "-P", str(AB_RENDER), "--", *FAST, "--out", str(out),
+                    "--variants", "light_tree_energy=unscaled,scaled"])
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    data = json.loads((out / "report.json").read_text())
+    assert [v["label"] for v in data["variants"]] == ["default", "light_tree_energy=unscaled"]
+    assert all(v["relmse"] > 0 for v in data["variants"])
+    # The lookup found the bundle of the installed extension (there is nothing else).
+    assert data["binary"] == str(installed / "cycles_bundle" / "cycles")
+    assert (out / "side_by_side.png").stat().st_size > 10_000
+    assert not list(out.glob(".ltab-ab-*")), "the staging folder was left behind"
+
+
+@pytest.mark.parametrize("package", sorted(MODULES))
+def test_ab_render_missing_module_is_one_line(installed, tmp_path, package):
+    module = MODULES[package]
+    blend = copy_blend("figure1", tmp_path)
+    out = tmp_path / "ab"
+    start = time.monotonic()
+    proc = blender(["-b", str(blend), "-P", str(AB_RENDER), "--", *FAST, "--out", str(out)],
+                   hide=[package])
+    elapsed = time.monotonic() - start
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 1, text[-3000:]
+    ours = [l for l in text.splitlines() if l.startswith("ab_render:")]
+    assert len(ours) == 1, text[-3000:]
+    assert ours[0].startswith("ab_render: error: ab_render.py needs ")
+    assert module in ours[0] and f"apt install {package}" in ours[0], ours[0]
+    assert "Traceback" not in text, text[-3000:]
+    print(ours[0])
+    assert not out.exists(), "something was written before the check"
+    assert elapsed < 60, f"{elapsed:.0f} s: it rendered before failing?"
+
+
+def test_addon_registers_without_numpy_openimageio_matplotlib(installed, tmp_path):
+    """Registration imports none of them; the A/B and F12 each say in one line what is
+    missing and how to install it."""
+    blend = copy_blend("point", tmp_path)
+    script = textwrap.dedent("""
+        import bpy, sys
+        engines = {getattr(e, "bl_idname", "") for e in bpy.types.RenderEngine.__subclasses__()}
+        print("CHECK registered", hasattr(bpy.types, "LIGHTTREEAB_PT_variants"),
+              hasattr(bpy.context.scene, "light_tree_ab"), "LIGHT_TREE_AB" in engines)
+        print("CHECK numpy", "numpy" in sys.modules)
+        bpy.context.scene.light_tree_ab.ab_output = "/tmp/ab-without-numpy/"
+        # An operator that reports an error raises it too when called from Python.
+        try:
+            bpy.ops.light_tree_ab.render_ab()
+        except RuntimeError:
+            pass
+        bpy.context.scene.render.engine = "LIGHT_TREE_AB"
+        bpy.context.scene.render.resolution_percentage = 10
+        try:
+            bpy.ops.render.render()
+        except RuntimeError:
+            pass
+        """)
+    proc = blender(["-b", str(blend), "--python-expr", script],
+                   hide=["python3-numpy", "python3-openimageio", "python3-matplotlib"])
+    text = proc.stdout + proc.stderr
+    assert "CHECK registered True True True" in text, text[-3000:]
+    assert "CHECK numpy False" in text, text[-3000:]
+    # Blender prints each report once, as "Error: …".
+    reports = [l for l in text.splitlines() if l.startswith("Error: ")]
+    assert len(reports) == 2, text[-3000:]
+    assert reports[0].startswith("Error: Render A/B needs numpy, OpenImageIO and matplotlib")
+    assert reports[0].endswith("apt install python3-numpy python3-openimageio python3-matplotlib")
+    assert reports[1].startswith("Error: Rendering with Cycles Light Tree A/B needs numpy,")
+    assert reports[1].endswith("apt install python3-numpy")
+    assert "Traceback" not in text, text[-3000:]
+    print("\n".join(reports))
+    assert not Path("/tmp/ab-without-numpy").exists()

@@ -1,0 +1,227 @@
+"""Driving a real Blender window the way a user does: Xvfb, Blender with harness.py, the mouse
+and keyboard through xdotool, the screen through ImageMagick's `import` (Blender's own
+screenshot is black under Xvfb). Runs with the trixie root's Python (numpy from Debian).
+
+Where to click comes from the harness's probe (the property under the mouse, row by row) and,
+for an open dropdown, from the screenshot: the menu is the dark box under the button, its items
+the rows of text in it, in the order of the enum's items.
+"""
+from __future__ import annotations
+
+import itertools
+import json
+import os
+import subprocess
+import time
+from pathlib import Path
+from typing import Callable, Iterable
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+RESULTS = Path(os.environ.get("LTAB_RESULTS", "/tmp/results"))
+PROBE_KEY = "ctrl+shift+alt+F5"
+
+# Blender 4.3's default theme, as the screenshots show it: a dropdown menu's background and the
+# highlighted item (the current value), sampled at a column right of the items' text.
+MENU_BACKGROUND_MAX = 34        # every channel at most this (the panel is 47)
+TEXT_MIN = 140                  # a text pixel: some channel at least this
+
+
+def _is_menu(px: np.ndarray) -> bool:
+    menu = int(px.max()) <= MENU_BACKGROUND_MAX
+    selected = int(px[2]) > int(px[0]) + 50          # the blue of the current item
+    return menu or selected
+
+
+class BlenderWindow:
+    """One Blender on its own Xvfb display; `py()` runs harness commands, the rest is X input."""
+
+    _displays = itertools.count(90)
+
+    def __init__(self, blend: Path, work: Path, size: tuple[int, int] = (1920, 1200)) -> None:
+        self.blend, self.work, (self.width, self.height) = blend, work, size
+        self.ui_dir = work / "ui"
+        self.display = f":{next(self._displays)}"
+        self._commands = itertools.count(1)
+        self.procs: list[subprocess.Popen] = []
+
+    # -- life cycle -------------------------------------------------------------------------
+    def start(self, timeout: float = 90) -> "BlenderWindow":
+        self.ui_dir.mkdir(parents=True, exist_ok=True)
+        env = {**os.environ, "DISPLAY": self.display, "LTAB_UI_DIR": str(self.ui_dir)}
+        self.procs.append(subprocess.Popen(
+            ["Xvfb", self.display, "-screen", "0", f"{self.width}x{self.height}x24",
+             "-nolisten", "tcp"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        self.env = env
+        self._wait(lambda: subprocess.run(["xdotool", "getmouselocation"], env=env,
+                                          capture_output=True).returncode == 0, 20, "Xvfb")
+        self.log = self.work / "blender.log"
+        self.procs.append(subprocess.Popen(
+            ["blender", "-p", "0", "0", str(self.width), str(self.height), str(self.blend),
+             "--python", str(HERE / "harness.py")],
+            env=env, stdout=self.log.open("w"), stderr=subprocess.STDOUT))
+        self._wait(lambda: "harness: ready" in self.log.read_text(), timeout, "Blender")
+        self.py("out['ok'] = True", timeout=timeout)   # the window is up and the timer runs
+        return self
+
+    def stop(self) -> None:
+        blender = self.procs[-1] if len(self.procs) > 1 else None
+        if blender is not None and blender.poll() is None:
+            try:
+                self.py("bpy.ops.wm.quit_blender()", timeout=5, wait=False)
+                blender.wait(15)
+            except (RuntimeError, subprocess.TimeoutExpired):
+                pass
+        for proc in reversed(self.procs):
+            if proc.poll() is None:
+                proc.terminate()
+                try:
+                    proc.wait(10)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+
+    def __enter__(self) -> "BlenderWindow":
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+    # -- the harness ------------------------------------------------------------------------
+    def py(self, source: str, timeout: float = 20, wait: bool = True) -> dict:
+        """Run `source` in Blender (main thread, from a timer); it fills the dict `out`."""
+        path = self.ui_dir / f"cmd-{next(self._commands):04d}"
+        path.with_suffix(".tmp").write_text(source)
+        path.with_suffix(".tmp").rename(path.with_suffix(".py"))
+        if not wait:
+            return {}
+        result = path.with_suffix(".json")
+        self._wait(result.exists, timeout, f"Blender to run {source[:60]!r}")
+        out = json.loads(result.read_text())
+        if "error" in out:
+            raise RuntimeError(f"in Blender: {out['error']}")
+        return out
+
+    def events(self) -> list[dict]:
+        path = self.ui_dir / "events.jsonl"
+        return [json.loads(l) for l in path.read_text().splitlines()] if path.exists() else []
+
+    # -- X input and output -----------------------------------------------------------------
+    def xdotool(self, *args: object) -> None:
+        subprocess.run(["xdotool", *map(str, args)], env=self.env, check=True)
+
+    def click(self, x: int, y: int, settle: float = 0.4) -> None:
+        self.xdotool("mousemove", x, y, "sleep", 0.15, "click", 1)
+        time.sleep(settle)
+
+    def key(self, name: str, x: int | None = None, y: int | None = None) -> None:
+        """Press a key with the mouse at (x, y): X without a window manager sends the keyboard
+        to the window under the pointer."""
+        if x is not None:
+            self.xdotool("mousemove", x, y, "sleep", 0.15)
+        self.xdotool("key", name)
+
+    def grab(self) -> np.ndarray:
+        """The screen as H×W×3 uint8 (a binary PPM from `import`)."""
+        data = subprocess.run(["import", "-window", "root", "ppm:-"], env=self.env, check=True,
+                              capture_output=True).stdout
+        fields, offset = [], 0
+        while len(fields) < 4:   # P6 width height maxval, whitespace-separated
+            end = offset
+            while data[end:end + 1].isspace():
+                end += 1
+            start = end
+            while not data[end:end + 1].isspace():
+                end += 1
+            fields.append(data[start:end])
+            offset = end
+        w, h = int(fields[1]), int(fields[2])
+        return np.frombuffer(data, np.uint8, w * h * 3, offset + 1).reshape(h, w, 3)
+
+    def screenshot(self, name: str) -> Path:
+        RESULTS.mkdir(parents=True, exist_ok=True)
+        path = RESULTS / f"{name}.png"
+        subprocess.run(["import", "-window", "root", str(path)], env=self.env, check=True)
+        return path
+
+    # -- finding things ---------------------------------------------------------------------
+    def rows(self, x: int, y_range: Iterable[int] | None = None) -> dict[str, tuple[int, int]]:
+        """Hover down the column x, probing at each step: property or operator → its rows
+        (top, bottom) in screen pixels."""
+        probe = self.ui_dir / "probe.jsonl"
+        probe.unlink(missing_ok=True)
+        ys = list(y_range or range(0, self.height, 4))
+        commands = []
+        for y in ys:
+            commands += ["mousemove", x, y, "sleep", 0.01, "key", PROBE_KEY, "sleep", 0.01]
+        self.xdotool(*commands)
+        # Every probe answers unless Blender drops a key (then: the count stops growing).
+        counts: list[int] = []
+
+        def settled() -> bool:
+            counts.append(len(probe.read_text().splitlines()) if probe.exists() else 0)
+            return counts[-1] >= len(ys) or (len(counts) > 20 and counts[-1] == counts[-21] > 0)
+        self._wait(settled, 30, "the probes")
+        found: dict[str, tuple[int, int]] = {}
+        for record in map(json.loads, probe.read_text().splitlines()):
+            name = record["prop"] or record["op"]
+            if not name:
+                continue
+            y = self.height - 1 - record["y"]     # Blender's window y runs upwards
+            top, bottom = found.get(name, (y, y))
+            found[name] = (min(top, y), max(bottom, y))
+        return found
+
+    def open_menu_items(self, row: tuple[int, int], x: int, count: int,
+                        shot: str | None = None) -> list[int]:
+        """Click the dropdown in `row` at x and return the y of each of its `count` items. The
+        menu must open downwards (the panel leaves room below)."""
+        self.click(x, (row[0] + row[1]) // 2, settle=0.6)
+        image = self.grab().astype(np.int32)
+        if shot:
+            self.screenshot(shot)
+        column = int(self.width * 0.93)       # inside the menu, right of any item text
+        top = next((y for y in range(row[1] + 1, row[1] + 20) if _is_menu(image[y, column])),
+                   None)
+        if top is None:
+            raise AssertionError(f"no menu opened below the dropdown at y={row} (x={x})")
+        bottom = top
+        while bottom + 1 < self.height and _is_menu(image[bottom + 1, column]):
+            bottom += 1
+        left = column
+        while left > 0 and _is_menu(image[top + 2, left - 1]):
+            left -= 1
+        text = (image[top:bottom + 1, left + 2:column].max(axis=2) >= TEXT_MIN).sum(axis=1)
+        lines, start = [], None
+        for i, n in enumerate(list(text) + [0]):
+            if n and start is None:
+                start = i
+            elif not n and start is not None:
+                lines.append(top + (start + i - 1) // 2)
+                start = None
+        if len(lines) != count:
+            raise AssertionError(f"the menu at y {top}..{bottom} shows {len(lines)} lines of "
+                                 f"text, the enum has {count} items")
+        return lines
+
+    def pick(self, row: tuple[int, int], x: int, items: list[str], value: str,
+             shot: str | None = None) -> None:
+        """Pick `value` from the dropdown in `row` with the mouse: open it, click the item."""
+        lines = self.open_menu_items(row, x, len(items), shot)
+        self.click(x, lines[items.index(value)], settle=0.5)
+
+    # -- waiting ----------------------------------------------------------------------------
+    @staticmethod
+    def _wait(predicate: Callable[[], bool], timeout: float, what: str) -> None:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            try:
+                if predicate():
+                    return
+            except (OSError, ValueError):
+                pass
+            time.sleep(0.05)
+        raise RuntimeError(f"timed out after {timeout:.0f} s waiting for {what}")
+
+    def wait_for(self, predicate: Callable[[], bool], timeout: float, what: str) -> None:
+        self._wait(predicate, timeout, what)
