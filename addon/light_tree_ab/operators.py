@@ -94,9 +94,11 @@ class LIGHTTREEAB_OT_render_ab(bpy.types.Operator):
         self._end(context)
         if job.error is not None:
             cancelled = job.cancelling and isinstance(job.error, runner.RenderError)
-            self.report({'WARNING'} if cancelled else {'ERROR'},
-                        "A/B cancelled; the output folder keeps the earlier results"
-                        if cancelled else str(job.error))
+            message = ("A/B cancelled; the output folder keeps the earlier results"
+                       if cancelled else str(job.error))
+            # Blender prints the reports of finished operators only: the console gets it here.
+            print(f"Light Tree A/B: {message}", flush=True)
+            self.report({'WARNING'} if cancelled else {'ERROR'}, message)
             return {'CANCELLED'}
         self._finished(context, job.result)
         return {'FINISHED'}
@@ -124,9 +126,12 @@ class LIGHTTREEAB_OT_render_ab(bpy.types.Operator):
 
     def _show_progress(self, context: bpy.types.Context, progress: Progress) -> None:
         state = context.window_manager.light_tree_ab_job
+        text = ("cancelling…" if self._job.cancelling else
+                f"{progress.done}/{progress.total}: {progress.text}")
+        if text != state.text:   # the console gets each step once, as Blender's render prints
+            print(f"Light Tree A/B: {text}", flush=True)
         state.fraction = progress.fraction
-        state.text = ("cancelling…" if self._job.cancelling else
-                      f"{progress.done}/{progress.total}: {progress.text}")
+        state.text = text
         if context.workspace is not None:
             context.workspace.status_text_set(
                 f"Light Tree A/B {progress.fraction:.0%}, step {state.text}  —  Esc to cancel")

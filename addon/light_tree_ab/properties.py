@@ -91,7 +91,8 @@ def _enum_items(socket: str):
 
 @functools.lru_cache(maxsize=64)
 def _items(values: tuple[str, ...], default: str) -> list[tuple[str, str, str, int]]:
-    return [(v, v + (" (default, upstream)" if v == default else ""),
+    # Short names (the field is narrow in the default layout); the tooltip says more.
+    return [(v, v + (" (default)" if v == default else ""),
              f"{v}" + (": upstream 4.3 behaviour" if v == default else ""), enum_number(v))
             for v in values]
 

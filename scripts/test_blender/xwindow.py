@@ -28,10 +28,13 @@ MENU_BACKGROUND_MAX = 34        # every channel at most this (the panel is 47)
 TEXT_MIN = 140                  # a text pixel: some channel at least this
 
 
+def _is_menu_background(px: np.ndarray) -> bool:
+    return int(px.max()) <= MENU_BACKGROUND_MAX
+
+
 def _is_menu(px: np.ndarray) -> bool:
-    menu = int(px.max()) <= MENU_BACKGROUND_MAX
-    selected = int(px[2]) > int(px[0]) + 50          # the blue of the current item
-    return menu or selected
+    """Menu background, or the blue of its current item."""
+    return _is_menu_background(px) or int(px[2]) > int(px[0]) + 50
 
 
 class BlenderWindow:
@@ -123,8 +126,8 @@ class BlenderWindow:
 
     def grab(self) -> np.ndarray:
         """The screen as H×W×3 uint8 (a binary PPM from `import`)."""
-        data = subprocess.run(["import", "-window", "root", "ppm:-"], env=self.env, check=True,
-                              capture_output=True).stdout
+        data = subprocess.run(["import", "-window", "root", "-depth", "8", "ppm:-"],
+                              env=self.env, check=True, capture_output=True).stdout
         fields, offset = [], 0
         while len(fields) < 4:   # P6 width height maxval, whitespace-separated
             end = offset
@@ -136,6 +139,7 @@ class BlenderWindow:
             fields.append(data[start:end])
             offset = end
         w, h = int(fields[1]), int(fields[2])
+        assert fields[0] == b"P6" and fields[3] == b"255", fields
         return np.frombuffer(data, np.uint8, w * h * 3, offset + 1).reshape(h, w, 3)
 
     def screenshot(self, name: str) -> Path:
@@ -181,27 +185,31 @@ class BlenderWindow:
         if shot:
             self.screenshot(shot)
         column = int(self.width * 0.93)       # inside the menu, right of any item text
-        top = next((y for y in range(row[1] + 1, row[1] + 20) if _is_menu(image[y, column])),
-                   None)
+        # The menu's top padding is plain background; the open button above it is blue.
+        top = next((y for y in range(row[1] + 1, row[1] + 24)
+                    if _is_menu_background(image[y, column])), None)
         if top is None:
             raise AssertionError(f"no menu opened below the dropdown at y={row} (x={x})")
         bottom = top
         while bottom + 1 < self.height and _is_menu(image[bottom + 1, column]):
             bottom += 1
         left = column
-        while left > 0 and _is_menu(image[top + 2, left - 1]):
+        while left > 0 and _is_menu_background(image[top + 1, left - 1]):
             left -= 1
-        text = (image[top:bottom + 1, left + 2:column].max(axis=2) >= TEXT_MIN).sum(axis=1)
-        lines, start = [], None
-        for i, n in enumerate(list(text) + [0]):
-            if n and start is None:
-                start = i
-            elif not n and start is not None:
-                lines.append(top + (start + i - 1) // 2)
-                start = None
+        # Rows with text, grouped into lines; an accelerator's underline sits a pixel or two
+        # under its letters, items are about a text height apart.
+        has_text = (image[top:bottom + 1, left + 2:column].max(axis=2) >= TEXT_MIN).any(axis=1)
+        rows = [top + i for i in np.flatnonzero(has_text)]
+        groups: list[list[int]] = []
+        for y in rows:
+            if groups and y - groups[-1][-1] <= 4:
+                groups[-1].append(y)
+            else:
+                groups.append([y])
+        lines = [(g[0] + g[-1]) // 2 for g in groups]
         if len(lines) != count:
             raise AssertionError(f"the menu at y {top}..{bottom} shows {len(lines)} lines of "
-                                 f"text, the enum has {count} items")
+                                 f"text (rows {groups}), the enum has {count} items")
         return lines
 
     def pick(self, row: tuple[int, int], x: int, items: list[str], value: str,

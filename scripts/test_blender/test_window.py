@@ -1,0 +1,366 @@
+"""The add-on in Debian's real Blender window (Xvfb), used with the mouse and keyboard through
+xdotool: every value of every variant dropdown picked from its menu, F12 against stock Cycles'
+F12, Esc during F12, and the Render A/B button with its progress and Esc. The harness only
+prepares the window and reads state back; every step under test is an X event. The tests run
+in file order on one Blender and share its state. Screenshots: $LTAB_RESULTS/window-*.png.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import copy_blend
+from xwindow import BlenderWindow
+
+ADDON = "bl_ext.user_default.light_tree_ab"
+SOCKETS = ("light_tree_energy", "background_energy", "light_tree_point_realign")
+
+# Preparing the window is not under test: Cycles' Lights panel open (it is closed by default;
+# a panel type registered anew opens as its bl_options say), EXR output for reading the Render
+# Result back, then the Properties editor maximized on the Render tab.
+OPEN_LIGHTS_PANEL = f"""
+import importlib
+ui = importlib.import_module("{ADDON}.ui")
+ui.unregister()
+cls = bpy.types.CYCLES_RENDER_PT_sampling_lights
+bpy.utils.unregister_class(cls)
+cls.bl_options = set(cls.bl_options) - {{"DEFAULT_CLOSED"}}
+bpy.utils.register_class(cls)
+ui.register()
+scene = bpy.context.scene
+scene.render.image_settings.file_format = "OPEN_EXR"
+scene.render.image_settings.color_depth = "32"
+for area in bpy.context.window_manager.windows[0].screen.areas:
+    if area.type == "PROPERTIES":
+        area.spaces.active.context = "RENDER"
+"""
+# Two steps: a new Properties editor has its tabs once it has drawn.
+LARGEST_AREA_TO_PROPERTIES = """
+window = bpy.context.window_manager.windows[0]
+area = max(window.screen.areas, key=lambda a: a.width * a.height)
+area.type = "PROPERTIES"
+"""
+MAXIMIZE_PROPERTIES = """
+window = bpy.context.window_manager.windows[0]
+area = max(window.screen.areas, key=lambda a: a.width * a.height)
+area.spaces.active.context = "RENDER"
+with bpy.context.temp_override(window=window, area=area):
+    bpy.ops.screen.screen_full_area()
+"""
+
+
+def _items(window: BlenderWindow, owner: str, prop: str) -> list[str]:
+    """A dropdown's items in its menu's order. Dynamic enums (the engine list, the add-on's
+    variants) list them only in the error for a value they lack."""
+    return window.py(f"""
+import ast
+try:
+    setattr({owner}, {prop!r}, "__no_such_item__")
+except TypeError as e:
+    out["items"] = list(ast.literal_eval(str(e).split(" not found in ")[1]))
+""")["items"]
+
+
+def _values(window: BlenderWindow, socket: str) -> list[str]:
+    return _items(window, "bpy.context.scene.light_tree_ab", socket)
+
+
+def _engines(window: BlenderWindow) -> list[str]:
+    return _items(window, "bpy.context.scene.render", "engine")
+
+
+def _state(window: BlenderWindow) -> dict:
+    return window.py(f"""
+s = bpy.context.scene
+out["engine"] = s.render.engine
+out.update({{n: getattr(s.light_tree_ab, n) for n in {SOCKETS!r}}})
+job = bpy.context.window_manager.light_tree_ab_job
+out["job"] = [job.running, job.fraction, job.text]
+out["windows"] = len(bpy.context.window_manager.windows)
+out["render_job"] = bpy.app.is_job_running("RENDER")
+""")
+
+
+def _neutral(window: BlenderWindow) -> tuple[int, int]:
+    """Where the mouse waits while a key is pressed: the Properties editor's tab bar below its
+    tabs, over no button (a tooltip would cover the screenshots)."""
+    return 12, window.height - 80
+
+
+def _cycles_processes() -> list[str]:
+    """Command lines of running bundled Cycles processes."""
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            cmd = Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
+        except OSError:
+            continue
+        if "cycles_bundle/cycles " in cmd:
+            found.append(cmd)
+    return found
+
+
+def _x_window(window: BlenderWindow, name: str) -> tuple[int, int, int, int] | None:
+    """(x, y, width, height) of the X window titled `name`, if any."""
+    proc = subprocess.run(["xdotool", "search", "--name", name], env=window.env,
+                          capture_output=True, text=True)
+    for wid in proc.stdout.split():
+        geo = subprocess.run(["xdotool", "getwindowgeometry", "--shell", wid], env=window.env,
+                             capture_output=True, text=True).stdout
+        g = dict(line.split("=") for line in geo.split())
+        return int(g["X"]), int(g["Y"]), int(g["WIDTH"]), int(g["HEIGHT"])
+    return None
+
+
+class Panel:
+    """The Properties editor's rows, found again whenever the layout may have moved."""
+
+    def __init__(self, window: BlenderWindow) -> None:
+        self.window = window
+        self.x = int(window.width * 0.7)     # inside the value column of every row
+        self.rows: dict[str, tuple[int, int]] = {}
+
+    def scan(self) -> dict[str, tuple[int, int]]:
+        self.rows = self.window.rows(self.x)
+        return self.rows
+
+    def pick(self, prop: str, value: str, items: list[str], shot: str | None = None) -> None:
+        self.window.pick(self.rows[prop], self.x, items, value, shot)
+
+
+@pytest.fixture(scope="module")
+def window(installed, no_project_build, tmp_path_factory):
+    work = tmp_path_factory.mktemp("window")
+    blend = copy_blend("figure1", work)
+    with BlenderWindow(blend, work) as w:
+        yield w
+        log = w.log.read_text()
+    (Path(os.environ.get("LTAB_RESULTS", "/tmp")) / "window-blender.log").write_text(log)
+
+
+@pytest.fixture(scope="module")
+def panel(window) -> Panel:
+    window.py(OPEN_LIGHTS_PANEL)
+    window.py(LARGEST_AREA_TO_PROPERTIES)
+    time.sleep(1.0)
+    window.py(MAXIMIZE_PROPERTIES)
+    time.sleep(1.0)
+    p = Panel(window)
+    p.scan()
+    return p
+
+
+def _f12(window: BlenderWindow, exr: Path | None, what: str, timeout: float = 300) -> None:
+    """F12 with the mouse over the main window; wait for the render's end; save the Render
+    Result as EXR; close the render window with Esc, as a user does."""
+    done = len([e for e in window.events() if e["event"] in ("render_complete", "render_cancel")])
+    window.key("F12", *_neutral(window))
+    window.wait_for(lambda: len([e for e in window.events() if e["event"] in
+                                 ("render_complete", "render_cancel")]) > done, timeout, what)
+    assert window.events()[-1]["event"] == "render_complete", window.events()[-3:]
+    time.sleep(0.5)
+    if exr is not None:
+        window.py(f"bpy.data.images['Render Result'].save_render({str(exr)!r})")
+        assert exr.is_file()
+    geometry = _x_window(window, "Blender Render")
+    if geometry is not None:
+        x, y, w, h = geometry
+        window.screenshot(f"window-f12-{exr.stem if exr else 'render'}")
+        window.key("Escape", x + w // 2, y + h // 2)
+        window.wait_for(lambda: _state(window)["windows"] == 1, 10, "the render window to close")
+
+
+def _read_exr(path: Path) -> np.ndarray:
+    import OpenImageIO as oiio
+    image = oiio.ImageInput.open(str(path))
+    try:
+        return image.read_image(oiio.FLOAT)[:, :, :3].astype(np.float64)
+    finally:
+        image.close()
+
+
+def test_default_layout_shows_the_panel_uncut(window):
+    """The panel in the factory layout's narrow Properties editor (the screenshot is for a
+    person: Blender cuts labels that do not fit with "…")."""
+    window.py(OPEN_LIGHTS_PANEL)
+    time.sleep(1.0)
+    window.screenshot("window-default-layout")
+    props = window.rows(int(window.width * 0.93))
+    assert "light_tree_energy" in props or "binary" in props or "engine" in props
+
+
+def test_every_dropdown_value_picked_with_the_mouse(window, panel):
+    """Each item of each variant dropdown clicked in its open menu: afterwards the property
+    holds that value (a number Blender's menu mangled would read back as '')."""
+    engines = _engines(window)
+    panel.pick("engine", "LIGHT_TREE_AB", engines, shot="window-menu-engine")
+    window.wait_for(lambda: _state(window)["engine"] == "LIGHT_TREE_AB", 5, "the engine")
+    panel.scan()
+    picked = []
+    for socket in SOCKETS:
+        items = _values(window, socket)
+        default = _state(window)[socket]
+        # Every value, the default last: the next tests start from the defaults.
+        order = [v for v in items if v != default] + [default]
+        for i, value in enumerate(order):
+            panel.pick(socket, value, items, shot=f"window-menu-{socket}" if i == 0 else None)
+            got = _state(window)[socket]
+            picked.append((socket, value, got))
+            window.xdotool("mousemove", *_neutral(window))
+            if i == 0:
+                window.screenshot(f"window-picked-{socket}-{value}")
+    assert [(s, v) for s, v, got in picked if got != v] == [], picked
+    assert len(picked) == sum(len(_values(window, s)) for s in SOCKETS)
+    assert "matches no enum" not in window.log.read_text()
+
+
+def test_f12_matches_stock_cycles_and_energy_changes_the_image(window, panel):
+    work = window.work
+    settings = window.py("""
+s = bpy.context.scene
+s.render.resolution_percentage = 40
+s.cycles.samples = 32
+out.update(seed=s.cycles.seed, clamp=[s.cycles.sample_clamp_direct, s.cycles.sample_clamp_indirect],
+           adaptive=s.cycles.use_adaptive_sampling, denoise=s.cycles.use_denoising)
+import importlib
+scene_export = importlib.import_module("bl_ext.user_default.light_tree_ab.export.scene")
+scene_export.export_depsgraph(bpy.context.evaluated_depsgraph_get(), "/tmp/f12-check.xml")
+import xml.etree.ElementTree as ET
+i = ET.parse("/tmp/f12-check.xml").getroot().find(".//integrator").attrib
+out["exported_clamp"] = [float(i["sample_clamp_direct"]), float(i["sample_clamp_indirect"])]
+""")
+    # Equal settings on both sides: the exporter passes the scene's clamp (Blender's default
+    # indirect clamp of 10 here) as Blender's own Cycles reads it; no denoiser, no adaptivity.
+    assert settings["exported_clamp"] == settings["clamp"]
+    assert not settings["adaptive"] and not settings["denoise"]
+
+    _f12(window, work / "f12_default.exr", "F12 (defaults)")
+    panel.scan()
+    energies = _values(window, "light_tree_energy")
+    panel.pick("light_tree_energy", "unscaled", energies)
+    assert _state(window)["light_tree_energy"] == "unscaled"
+    _f12(window, work / "f12_unscaled.exr", "F12 (unscaled)")
+    panel.pick("light_tree_energy", "scaled", energies)
+    panel.pick("engine", "CYCLES", _engines(window))
+    window.wait_for(lambda: _state(window)["engine"] == "CYCLES", 5, "the engine")
+    _f12(window, work / "f12_stock.exr", "F12 (stock Cycles)")
+    panel.scan()
+    panel.pick("engine", "LIGHT_TREE_AB", _engines(window))
+    window.wait_for(lambda: _state(window)["engine"] == "LIGHT_TREE_AB", 5, "the engine")
+    panel.scan()
+
+    ours, unscaled, stock = (_read_exr(work / f"f12_{n}.exr") for n in
+                             ("default", "unscaled", "stock"))
+    assert ours.shape == stock.shape == (96, 128, 3)
+    difference = abs(ours.mean() - stock.mean()) / stock.mean()
+    print(f"F12 mean: ours {ours.mean():.6f}, stock Cycles {stock.mean():.6f}, "
+          f"relative difference {difference:.2e}; unscaled {unscaled.mean():.6f}")
+    assert difference < 1e-3
+    assert not np.array_equal(unscaled, ours), "light_tree_energy=unscaled did not reach F12"
+
+
+def test_esc_cancels_f12(window, panel):
+    window.py("bpy.context.scene.cycles.samples = 100000\n"
+              "bpy.context.scene.render.resolution_percentage = 100")
+    cancels = len([e for e in window.events() if e["event"] == "render_cancel"])
+    window.key("F12", *_neutral(window))
+    window.wait_for(lambda: _cycles_processes(), 60, "the bundled Cycles to start")
+    time.sleep(2.0)
+    geometry = _x_window(window, "Blender Render")
+    assert geometry is not None, "F12 opened no render window"
+    x, y, w, h = geometry
+    window.screenshot("window-f12-running")
+    window.key("Escape", x + w // 2, y + h // 2)
+    window.wait_for(lambda: len([e for e in window.events() if e["event"] == "render_cancel"])
+                    > cancels, 20, "render_cancel after Esc")
+    window.wait_for(lambda: not _cycles_processes(), 10, "the Cycles process to end")
+    window.wait_for(lambda: not _state(window)["render_job"], 10, "the render job to end")
+    window.screenshot("window-f12-cancelled")
+    window.py("bpy.context.scene.cycles.samples = 32\n"
+              "bpy.context.scene.render.resolution_percentage = 40")
+    if _state(window)["windows"] > 1:
+        x, y, w, h = _x_window(window, "Blender Render")
+        window.key("Escape", x + w // 2, y + h // 2)
+    window.wait_for(lambda: _state(window)["windows"] == 1, 10, "the render window to close")
+
+
+def _snapshot(folder: Path) -> dict[str, tuple[str, int]]:
+    return {p.name: (hashlib.sha256(p.read_bytes()).hexdigest(), p.stat().st_mode & 0o777)
+            for p in folder.iterdir()}
+
+
+def _ab_settings(window: BlenderWindow, out: Path, samples: int, seeds: int,
+                 percentage: int) -> None:
+    window.py(f"""
+s = bpy.context.scene
+s.light_tree_ab.ab_samples = {samples}
+s.light_tree_ab.ab_seeds = {seeds}
+s.light_tree_ab.ab_reference_samples = 64
+s.light_tree_ab.ab_output = {str(out) + "/"!r}
+s.render.resolution_percentage = {percentage}
+""")
+
+
+def _close_extra_windows(window: BlenderWindow) -> None:
+    window.py("""
+wm = bpy.context.window_manager
+for w in list(wm.windows)[1:]:
+    with bpy.context.temp_override(window=w):
+        bpy.ops.wm.window_close()
+""")
+
+
+def test_ab_button_runs_in_the_background_and_esc_keeps_earlier_results(window, panel):
+    out = window.work / "ab"
+    _ab_settings(window, out, samples=8, seeds=3, percentage=25)
+    panel.scan()
+    assert "light_tree_ab.render_ab" in panel.rows, panel.rows
+    button = panel.rows["light_tree_ab.render_ab"]
+    window.click(panel.x, (button[0] + button[1]) // 2)
+    window.xdotool("mousemove", *_neutral(window))
+    window.wait_for(lambda: _state(window)["job"][1] > 0, 120, "the A/B to make progress")
+    # Blender answers while the A/B runs: the harness's timer runs on the main loop.
+    start = time.monotonic()
+    state = _state(window)
+    answer = time.monotonic() - start
+    window.screenshot("window-ab-progress")
+    assert state["job"][0] and "seed" in state["job"][2], state
+    assert answer < 2.0, f"Blender took {answer:.1f} s to answer during the A/B"
+    window.wait_for(lambda: not _state(window)["job"][0], 600, "the A/B to finish")
+    report = json.loads((out / "report.json").read_text())
+    assert report["seeds"] == 3 and len(report["variants"]) >= 2
+    shown = window.py("""
+out["images"] = [a.spaces.active.image.name for w in bpy.context.window_manager.windows
+                 for a in w.screen.areas
+                 if a.type == "IMAGE_EDITOR" and a.spaces.active.image is not None]
+""")["images"]
+    assert "side_by_side.png" in shown, shown
+    time.sleep(0.5)
+    window.screenshot("window-ab-done")
+    _close_extra_windows(window)
+    before = _snapshot(out)
+    umask = os.umask(0)
+    os.umask(umask)
+    assert {mode for _, mode in before.values()} == {0o666 & ~umask}, before
+
+    # A longer second run, cancelled with Esc once some of its renders are done.
+    _ab_settings(window, out, samples=64, seeds=8, percentage=50)
+    window.click(panel.x, (button[0] + button[1]) // 2)
+    window.xdotool("mousemove", *_neutral(window))
+    window.wait_for(lambda: _state(window)["job"][1] > 0.15, 300, "the second A/B's renders")
+    window.screenshot("window-ab-second-run")
+    window.key("Escape", *_neutral(window))
+    window.wait_for(lambda: not _state(window)["job"][0], 60, "the A/B to stop after Esc")
+    window.wait_for(lambda: not _cycles_processes(), 10, "the Cycles process to end")
+    time.sleep(0.5)
+    window.screenshot("window-ab-cancelled")
+    assert _snapshot(out) == before, "the cancelled run changed the earlier results"
+    assert "Light Tree A/B: A/B cancelled; the output folder keeps the earlier results" in \
+        window.log.read_text()
