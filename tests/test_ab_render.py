@@ -3,6 +3,8 @@ leaves out and why, and one-line errors that leave earlier results as they were.
 from __future__ import annotations
 
 import json
+import os
+import stat
 import subprocess
 import sys
 from pathlib import Path
@@ -94,3 +96,12 @@ def test_bad_input_is_one_line_and_keeps_earlier_results(figure1, tmp_path, patc
     for word in expected:
         assert word in lines[0], lines[0]
     assert _snapshot(figure1) == before
+
+
+def test_files_get_the_users_umask(figure1):
+    """Like any file the user saves (atomic writes start from mkstemp's 0600)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    modes = {p.name: stat.S_IMODE(p.stat().st_mode) for p in figure1.iterdir() if p.is_file()}
+    assert set(modes.values()) == {0o666 & ~umask}, modes
+    assert not [p for p in figure1.iterdir() if p.name.startswith(".ltab-")]

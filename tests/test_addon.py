@@ -10,6 +10,7 @@ import os
 import subprocess
 import sys
 import textwrap
+import tomllib
 import zipfile
 from pathlib import Path
 
@@ -18,6 +19,7 @@ import pytest
 from conftest import BUILD, REPO
 
 ADDON = REPO / "addon" / "light_tree_ab"
+VERSION = tomllib.loads((ADDON / "blender_manifest.toml").read_text())["version"]
 
 
 def _bpy(code: str, home: Path) -> dict:
@@ -40,7 +42,7 @@ def _bpy(code: str, home: Path) -> dict:
 @pytest.fixture(scope="module")
 def package(tmp_path_factory) -> Path:
     """The extension zip: the manifest at its root, as `blender --command extension build`."""
-    path = tmp_path_factory.mktemp("ext") / "light_tree_ab-0.1.0.zip"
+    path = tmp_path_factory.mktemp("ext") / f"light_tree_ab-{VERSION}.zip"
     with zipfile.ZipFile(path, "w") as z:
         for f in ADDON.rglob("*"):
             if f.is_file() and "__pycache__" not in f.parts:
@@ -123,3 +125,89 @@ def test_loads_as_legacy_addon_and_f12_renders_through_the_patched_binary(tmp_pa
     f12, direct = compare.read_rgb(tmp_path / "f12.exr"), compare.read_rgb(ref.output)
     assert f12.shape == direct.shape == (48, 64, 3)
     assert compare.bit_identical(f12, direct)
+
+
+def test_manifest_and_bl_info_agree():
+    manifest = tomllib.loads((ADDON / "blender_manifest.toml").read_text())
+    init = ast.parse((ADDON / "__init__.py").read_text())
+    bl_info = next(ast.literal_eval(n.value) for n in init.body if isinstance(n, ast.Assign)
+                   and n.targets[0].id == "bl_info")
+    assert tuple(int(x) for x in manifest["version"].split(".")) == bl_info["version"]
+    assert manifest["platforms"] == ["linux-x64"]
+    # `blender --command extension validate` limits (the real check runs in `make extension`).
+    assert len(manifest["tagline"]) <= 64
+    assert all(len(text) <= 64 for text in manifest["permissions"].values())
+
+
+def test_choices_saved_by_version_0_1_are_read_back(tmp_path):
+    """0.1 stored crc32 & 0x7FFFFFFF; those numbers match no item now. Loading such a file,
+    and enabling the add-on with one open, gives the values the user picked."""
+    from light_tree_ab.enum_numbers import legacy_number
+    old = tmp_path / "saved_by_0_1.blend"
+    out = _bpy(f"""
+        sys.path.insert(0, {str(REPO / "addon")!r})
+        import bpy, addon_utils
+        # What 0.1 left in the file: the scene's ID properties, numbers as it numbered them.
+        bpy.context.scene["light_tree_ab"] = {{"light_tree_energy": {legacy_number("exact")},
+                                               "background_energy": {legacy_number("mean")}}}
+        bpy.ops.wm.save_as_mainfile(filepath={str(old)!r})
+        addon_utils.enable("light_tree_ab", default_set=True)
+        s = bpy.context.scene.light_tree_ab
+        out["enabled_with_file_open"] = [s.light_tree_energy, s.background_energy,
+                                         s.light_tree_point_realign]
+        bpy.ops.wm.open_mainfile(filepath={str(old)!r})
+        s = bpy.context.scene.light_tree_ab
+        out["loaded"] = [s.light_tree_energy, s.background_energy]
+        """, tmp_path)
+    assert out["enabled_with_file_open"] == ["exact", "mean", "false"]
+    assert out["loaded"] == ["exact", "mean"]
+
+
+def test_preferences_path_and_scene_override_come_before_the_build(tmp_path, patched):
+    import shutil
+    prefs_copy = Path(shutil.copy(patched, tmp_path / "prefs-cycles"))
+    scene_copy = Path(shutil.copy(patched, tmp_path / "scene-cycles"))
+    out = _bpy(f"""
+        sys.path.insert(0, {str(REPO / "addon")!r})
+        import bpy, addon_utils
+        addon_utils.enable("light_tree_ab", default_set=True)
+        from light_tree_ab import locate, properties
+        prefs = bpy.context.preferences.addons["light_tree_ab"].preferences
+        s = bpy.context.scene.light_tree_ab
+        out["build"] = str(properties.binary_path(s))
+        prefs.binary = {str(prefs_copy)!r}
+        out["prefs"] = str(properties.binary_path(s))
+        s.binary = {str(scene_copy)!r}
+        out["scene"] = str(properties.binary_path(s))
+        s.binary = ""
+        prefs.binary = {str(tmp_path / "gone")!r}
+        try:
+            properties.binary_path(s)
+        except locate.BinaryNotFound as e:
+            out["error"] = str(e)
+        """, tmp_path)
+    assert out["build"] == str(BUILD / "patched" / "bin" / "cycles")
+    assert out["prefs"] == str(prefs_copy) and out["scene"] == str(scene_copy)
+    assert str(tmp_path / "gone") in out["error"] and "Preferences" in out["error"]
+
+
+def test_render_ab_from_a_script_writes_the_report(tmp_path, patched):
+    """`bpy.ops.light_tree_ab.render_ab()` without a window: the same worker, waited for."""
+    blend = REPO / "blend_files" / "point.blend"
+    out = _bpy(f"""
+        sys.path.insert(0, {str(REPO / "addon")!r})
+        import bpy, addon_utils
+        bpy.ops.wm.open_mainfile(filepath={str(blend)!r})
+        addon_utils.enable("light_tree_ab", default_set=True)
+        s = bpy.context.scene
+        s.render.resolution_percentage = 20
+        ab = s.light_tree_ab
+        ab.ab_samples, ab.ab_seeds, ab.ab_reference_samples = 2, 2, 8
+        ab.ab_output = {str(tmp_path / "ab") + "/"!r}
+        out["result"] = list(bpy.ops.light_tree_ab.render_ab())
+        out["images"] = sorted(i.name for i in bpy.data.images)
+        """, tmp_path)
+    assert out["result"] == ["FINISHED"]
+    assert "side_by_side.png" in out["images"]
+    data = json.loads((tmp_path / "ab" / "report.json").read_text())
+    assert data["seeds"] == 2 and data["variants"][0]["label"] == "default"

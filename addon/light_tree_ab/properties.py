@@ -6,16 +6,12 @@ per binary file and cached by its path and modification time), with `variants.SO
 fallback while no binary is found and as the source of the descriptions. One enum per socket of
 that table, so a socket added there appears here without a second list.
 
-Enum item numbers are what a .blend stores. Blender's menus hand the picked item's number back
-through a float, exact only below 2**24 (a larger number comes back as a neighbour that
-matches no item, and the field goes blank): `enum_number()` is a hash of the value reduced
-modulo the largest prime below 2**24, stable whatever other values exist. Files saved by 0.1
-hold the old numbers (crc32 & 0x7FFFFFFF); `migrate_legacy_numbers()` maps them on load.
+Enum item numbers (what a .blend stores) stay below 2**24, the limit of Blender's menus:
+enum_numbers.py. Files saved by 0.1 hold its numbers; `migrate_legacy_numbers()` maps them.
 """
 from __future__ import annotations
 
 import functools
-import zlib
 from pathlib import Path
 
 import bpy
@@ -25,19 +21,7 @@ from bpy.props import (BoolProperty, EnumProperty, FloatProperty, IntProperty, P
 from bpy.types import PropertyGroup
 
 from . import preferences, runner, variants
-
-ENUM_MODULUS = 16_777_213   # the largest prime below 2**24
-
-
-def enum_number(value: str) -> int:
-    """A value's enum number: stable (a saved choice survives values being added) and below
-    2**24 (it survives Blender's menus)."""
-    return zlib.crc32(value.encode()) % ENUM_MODULUS
-
-
-def legacy_number(value: str) -> int:
-    """The number version 0.1 gave a value (and saved in .blend files)."""
-    return zlib.crc32(value.encode()) & 0x7FFFFFFF
+from .enum_numbers import enum_number, legacy_number
 
 
 @functools.lru_cache(maxsize=16)

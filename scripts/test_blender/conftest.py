@@ -27,7 +27,8 @@ def installed() -> Path:
 @pytest.fixture(scope="session")
 def no_project_build() -> None:
     """What the root offers besides the zip: no project build, no binary on PATH."""
-    assert not any((PROJECT / "build").iterdir()), "the project build is visible in the root"
+    build = PROJECT / "build"
+    assert not build.exists() or not any(build.iterdir()), "the project build is visible"
     assert "LTAB_BUILD_DIR" not in os.environ
     assert shutil.which("cycles") is None
 

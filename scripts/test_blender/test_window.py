@@ -203,7 +203,7 @@ def test_every_dropdown_value_picked_with_the_mouse(window, panel):
     panel.pick("engine", "LIGHT_TREE_AB", engines, shot="window-menu-engine")
     window.wait_for(lambda: _state(window)["engine"] == "LIGHT_TREE_AB", 5, "the engine")
     panel.scan()
-    picked = []
+    picked = 0
     for socket in SOCKETS:
         items = _values(window, socket)
         default = _state(window)[socket]
@@ -212,12 +212,15 @@ def test_every_dropdown_value_picked_with_the_mouse(window, panel):
         for i, value in enumerate(order):
             panel.pick(socket, value, items, shot=f"window-menu-{socket}" if i == 0 else None)
             got = _state(window)[socket]
-            picked.append((socket, value, got))
             window.xdotool("mousemove", *_neutral(window))
             if i == 0:
                 window.screenshot(f"window-picked-{socket}-{value}")
-    assert [(s, v) for s, v, got in picked if got != v] == [], picked
-    assert len(picked) == sum(len(_values(window, s)) for s in SOCKETS)
+            assert got == value, (f"picked {socket}={value} from the menu, the property reads "
+                                  f"{got!r}; Blender's log: " +
+                                  " | ".join(l for l in window.log.read_text().splitlines()
+                                             if "matches no enum" in l))
+            picked += 1
+    assert picked == sum(len(_values(window, s)) for s in SOCKETS) >= 7
     assert "matches no enum" not in window.log.read_text()
 
 
