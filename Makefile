@@ -65,8 +65,8 @@ fidelity: build venv
 	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/fidelity.py blend_files/*.blend \
 	  --json results/fidelity/fidelity.json
 
-# A real Blender window (Debian trixie's blender in build/trixie-root, ~1.8 GB): the panel.
-screenshot: build
+# The panel in a real Blender window (Debian trixie's blender in the cached root, ~2 GB).
+screenshot: extension
 	scripts/screenshot.sh
 
 bench-overhead: build venv

@@ -1,39 +1,18 @@
 #!/usr/bin/env bash
-# A real window: Debian trixie's blender 4.3.2 in a debootstrap root (never installed into the
-# host), under Xvfb, the add-on enabled, a screenshot of Properties ▸ Render ▸ Sampling ▸
-# Lights ▸ Light Tree A/B written to results/screenshot/panel.png.
-#   scripts/screenshot.sh            (ROOT=build/trixie-root, about 1.8 GB, ~3 min the first time)
+# A real window for a person to look at (`make screenshot`): Debian trixie's blender 4.3.2 in the
+# cached debootstrap root (scripts/trixie_root.sh; never installed into the host), under Xvfb,
+# the extension zip of `make extension` installed with Blender's own command, figure1.blend
+# open on Properties ▸ Render ▸ Sampling ▸ Lights ▸ Light Tree A/B. Writes
+# results/screenshot/{default-layout,panel}.png (ImageMagick's `import`: Blender's own
+# screenshot is black under Xvfb). `make test-blender` takes the screenshots of every step.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-REPO=$PWD
-ROOT=${ROOT:-$REPO/build/trixie-root}
-OUT=$REPO/results/screenshot
-MIRROR=${DEBIAN_MIRROR:-http://deb.debian.org/debian}
-if [ ! -x "$ROOT/usr/bin/blender" ] || [ ! -d "$ROOT/usr/lib/python3/dist-packages/numpy" ]; then
-  command -v debootstrap >/dev/null || apt-get install -y -q --no-install-recommends debootstrap
-  [ -d "$ROOT/usr" ] || debootstrap --variant=minbase trixie "$ROOT" "$MIRROR"
-  chroot "$ROOT" apt-get update -q
-  DEBIAN_FRONTEND=noninteractive chroot "$ROOT" apt-get install -y -q --no-install-recommends \
-    blender python3-numpy xvfb xauth libgl1-mesa-dri imagemagick
-fi
-# The project, read-only inside the root: the add-on, the scenes and the patched build.
-mkdir -p "$ROOT/project" "$OUT"
-mountpoint -q "$ROOT/project" || mount --bind "$REPO" "$ROOT/project"
-mountpoint -q "$ROOT/proc" || mount -t proc proc "$ROOT/proc"
-trap 'umount "$ROOT/project" 2>/dev/null || true; umount "$ROOT/proc" 2>/dev/null || true' EXIT
-chroot "$ROOT" /bin/bash -c '
-  set -e
-  export HOME=/tmp/home LTAB_BUILD_DIR=/project/build
-  mkdir -p $HOME
-  xvfb-run -a -s "-screen 0 1280x800x24" /bin/bash -c "
-    blender --factory-startup --python /project/scripts/screenshot_panel.py > /tmp/blender.log 2>&1 &
-    pid=\$!
-    for i in \$(seq 60); do grep -q \"screenshot_panel: ready\" /tmp/blender.log && break; sleep 1; done
-    sleep 4
-    import -window root /tmp/panel.png
-    kill \$pid
-  "
-  cat /tmp/blender.log | grep -i "screenshot_panel\|error\|light_tree" | head -20
-'
-cp "$ROOT/tmp/panel.png" "$OUT/panel.png"
-echo "screenshot: wrote $OUT/panel.png"
+version=$(sed -n 's/^version = "\(.*\)"$/\1/p' addon/light_tree_ab/blender_manifest.toml)
+zip=$PWD/dist/light_tree_ab-$version-linux_x64.zip
+[ -f "$zip" ] || { echo "screenshot: no $zip (run \`make extension\`)" >&2; exit 1; }
+scripts/trixie_root.sh >/dev/null
+out=$PWD/results/screenshot
+mkdir -p "$out"
+scripts/in_trixie.sh --ro-bind "$zip" /tmp/ltab.zip --bind "$out" /results --env LTAB_RESULTS=/results -- \
+  /bin/bash -c 'blender --command extension install-file -r user_default -e /tmp/ltab.zip >/dev/null &&
+                python3 /project/scripts/screenshot_panel.py'

@@ -22,40 +22,6 @@ from xwindow import BlenderWindow
 ADDON = "bl_ext.user_default.light_tree_ab"
 SOCKETS = ("light_tree_energy", "background_energy", "light_tree_point_realign")
 
-# Preparing the window is not under test: Cycles' Lights panel open (it is closed by default;
-# a panel type registered anew opens as its bl_options say), EXR output for reading the Render
-# Result back, then the Properties editor maximized on the Render tab.
-OPEN_LIGHTS_PANEL = f"""
-import importlib
-ui = importlib.import_module("{ADDON}.ui")
-ui.unregister()
-cls = bpy.types.CYCLES_RENDER_PT_sampling_lights
-bpy.utils.unregister_class(cls)
-cls.bl_options = set(cls.bl_options) - {{"DEFAULT_CLOSED"}}
-bpy.utils.register_class(cls)
-ui.register()
-scene = bpy.context.scene
-scene.render.image_settings.file_format = "OPEN_EXR"
-scene.render.image_settings.color_depth = "32"
-for area in bpy.context.window_manager.windows[0].screen.areas:
-    if area.type == "PROPERTIES":
-        area.spaces.active.context = "RENDER"
-"""
-# Two steps: a new Properties editor has its tabs once it has drawn.
-LARGEST_AREA_TO_PROPERTIES = """
-window = bpy.context.window_manager.windows[0]
-area = max(window.screen.areas, key=lambda a: a.width * a.height)
-area.type = "PROPERTIES"
-"""
-MAXIMIZE_PROPERTIES = """
-window = bpy.context.window_manager.windows[0]
-area = max(window.screen.areas, key=lambda a: a.width * a.height)
-area.spaces.active.context = "RENDER"
-with bpy.context.temp_override(window=window, area=area):
-    bpy.ops.screen.screen_full_area()
-"""
-
-
 def _items(window: BlenderWindow, owner: str, prop: str) -> list[str]:
     """A dropdown's items in its menu's order. Dynamic enums (the engine list, the add-on's
     variants) list them only in the error for a value they lack."""
@@ -147,11 +113,7 @@ def window(installed, no_project_build, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def panel(window) -> Panel:
-    window.py(OPEN_LIGHTS_PANEL)
-    window.py(LARGEST_AREA_TO_PROPERTIES)
-    time.sleep(1.0)
-    window.py(MAXIMIZE_PROPERTIES)
-    time.sleep(1.0)
+    window.show_render_properties(ADDON)
     p = Panel(window)
     p.scan()
     return p
@@ -189,8 +151,7 @@ def _read_exr(path: Path) -> np.ndarray:
 def test_default_layout_shows_the_panel_uncut(window):
     """The panel in the factory layout's narrow Properties editor (the screenshot is for a
     person: Blender cuts labels that do not fit with "…")."""
-    window.py(OPEN_LIGHTS_PANEL)
-    time.sleep(1.0)
+    window.show_render_properties(ADDON, maximize=False)
     window.screenshot("window-default-layout")
     props = window.rows(int(window.width * 0.93))
     assert "light_tree_energy" in props or "binary" in props or "engine" in props

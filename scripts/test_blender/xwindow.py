@@ -148,6 +148,42 @@ class BlenderWindow:
         subprocess.run(["import", "-window", "root", str(path)], env=self.env, check=True)
         return path
 
+    # -- preparing the window (not under test) ---------------------------------------------
+    def show_render_properties(self, addon: str, maximize: bool = True) -> None:
+        """The Render tab with Cycles' Lights panel open (it is closed by default; a panel type
+        registered anew opens as its bl_options say), in the layout's Properties editor or
+        in the largest area made a Properties editor and maximized. EXR output, for reading
+        the Render Result back."""
+        self.py(f"""
+import importlib
+ui = importlib.import_module("{addon}.ui")
+ui.unregister()
+cls = bpy.types.CYCLES_RENDER_PT_sampling_lights
+bpy.utils.unregister_class(cls)
+cls.bl_options = set(cls.bl_options) - {{"DEFAULT_CLOSED"}}
+bpy.utils.register_class(cls)
+ui.register()
+scene = bpy.context.scene
+scene.render.image_settings.file_format = "OPEN_EXR"
+scene.render.image_settings.color_depth = "32"
+window = bpy.context.window_manager.windows[0]
+for area in window.screen.areas:
+    if area.type == "PROPERTIES":
+        area.spaces.active.context = "RENDER"
+if {maximize}:
+    max(window.screen.areas, key=lambda a: a.width * a.height).type = "PROPERTIES"
+""")
+        time.sleep(1.0)
+        if maximize:   # a new Properties editor has its tabs once it has drawn
+            self.py("""
+window = bpy.context.window_manager.windows[0]
+area = max(window.screen.areas, key=lambda a: a.width * a.height)
+area.spaces.active.context = "RENDER"
+with bpy.context.temp_override(window=window, area=area):
+    bpy.ops.screen.screen_full_area()
+""")
+            time.sleep(1.0)
+
     # -- finding things ---------------------------------------------------------------------
     def rows(self, x: int, y_range: Iterable[int] | None = None) -> dict[str, tuple[int, int]]:
         """Hover down the column x, probing at each step: property or operator → its rows
