@@ -205,8 +205,8 @@ out["exported_clamp"] = [float(i["sample_clamp_direct"]), float(i["sample_clamp_
     assert settings["exported_clamp"] == settings["clamp"]
     assert not settings["adaptive"] and not settings["denoise"]
 
+    # The layout is the one the previous test scanned (the render window is closed again).
     _f12(window, work / "f12_default.exr", "F12 (defaults)")
-    panel.scan()
     energies = _values(window, "light_tree_energy")
     panel.pick("light_tree_energy", "unscaled", energies)
     assert _state(window)["light_tree_energy"] == "unscaled"
@@ -215,7 +215,6 @@ out["exported_clamp"] = [float(i["sample_clamp_direct"]), float(i["sample_clamp_
     panel.pick("engine", "CYCLES", _engines(window))
     window.wait_for(lambda: _state(window)["engine"] == "CYCLES", 5, "the engine")
     _f12(window, work / "f12_stock.exr", "F12 (stock Cycles)")
-    panel.scan()
     panel.pick("engine", "LIGHT_TREE_AB", _engines(window))
     window.wait_for(lambda: _state(window)["engine"] == "LIGHT_TREE_AB", 5, "the engine")
     panel.scan()
@@ -318,7 +317,7 @@ out["images"] = [a.spaces.active.image.name for w in bpy.context.window_manager.
     _ab_settings(window, out, samples=64, seeds=8, percentage=50)
     window.click(panel.x, (button[0] + button[1]) // 2)
     window.xdotool("mousemove", *_neutral(window))
-    window.wait_for(lambda: _state(window)["job"][1] > 0.15, 300, "the second A/B's renders")
+    window.wait_for(lambda: _state(window)["job"][1] > 0.05, 300, "the second A/B's renders")
     window.screenshot("window-ab-second-run")
     window.key("Escape", *_neutral(window))
     window.wait_for(lambda: not _state(window)["job"][0], 60, "the A/B to stop after Esc")

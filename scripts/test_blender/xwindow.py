@@ -186,14 +186,16 @@ with bpy.context.temp_override(window=window, area=area):
 
     # -- finding things ---------------------------------------------------------------------
     def rows(self, x: int, y_range: Iterable[int] | None = None) -> dict[str, tuple[int, int]]:
-        """Hover down the column x, probing at each step: property or operator → its rows
-        (top, bottom) in screen pixels."""
+        """Hover down the column x, probing at each step: property or operator → the rows
+        (top, bottom) where the probe found it, in screen pixels. A step of 10 pixels hits
+        every row (they are 17 or more high); X delivers the moves and keys in order, so no
+        pauses are needed between them."""
         probe = self.ui_dir / "probe.jsonl"
         probe.unlink(missing_ok=True)
-        ys = list(y_range or range(0, self.height, 4))
-        commands = []
+        ys = list(y_range or range(0, self.height, 10))
+        commands: list[object] = []
         for y in ys:
-            commands += ["mousemove", x, y, "sleep", 0.01, "key", PROBE_KEY, "sleep", 0.01]
+            commands += ["mousemove", x, y, "key", PROBE_KEY]
         self.xdotool(*commands)
         # Every probe answers unless Blender drops a key (then: the count stops growing).
         counts: list[int] = []
