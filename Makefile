@@ -44,8 +44,10 @@ $(VENV)/.stamp: requirements.txt
 
 venv: $(VENV)/.stamp
 
+# pytest (the series' GoogleTests, the exporter, the venv's bpy), then the real Blender.
 test: build venv
 	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) -m pytest -q tests
+	$(MAKE) test-blender
 
 # The A/B of the Figure-1-like .blend through the add-on's exporter (results/demo/).
 demo: build venv
