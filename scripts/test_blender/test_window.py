@@ -54,6 +54,16 @@ out["render_job"] = bpy.app.is_job_running("RENDER")
 """)
 
 
+def _settled(window: BlenderWindow, prop: str, expected: str, timeout: float = 5) -> str:
+    """The property's value once Blender has handled the click (a loaded machine may take a
+    moment), or what it holds after `timeout`."""
+    try:
+        window.wait_for(lambda: _state(window)[prop] == expected, timeout, prop)
+    except RuntimeError:
+        pass
+    return _state(window)[prop]
+
+
 def _neutral(window: BlenderWindow) -> tuple[int, int]:
     """Where the mouse waits while a key is pressed: the Properties editor's tab bar below its
     tabs, over no button (a tooltip would cover the screenshots)."""
@@ -148,13 +158,15 @@ def _read_exr(path: Path) -> np.ndarray:
         image.close()
 
 
-def test_default_layout_shows_the_panel_uncut(window):
-    """The panel in the factory layout's narrow Properties editor (the screenshot is for a
-    person: Blender cuts labels that do not fit with "…")."""
+def test_default_layout_shows_the_panel(window):
+    """The panel in the factory layout's narrow Properties editor: its dropdowns are there
+    without scrolling. (Whether a label is cut, which Blender shows with "…", the screenshot
+    shows a person.)"""
     window.show_render_properties(ADDON, maximize=False)
     window.screenshot("window-default-layout")
-    props = window.rows(int(window.width * 0.93))
-    assert "light_tree_energy" in props or "binary" in props or "engine" in props
+    # The factory layout's Properties editor fills the lower right: probe its value column.
+    props = window.rows(int(window.width * 0.93), range(window.height // 3, window.height, 10))
+    assert set(SOCKETS) <= set(props), sorted(props)
 
 
 def test_every_dropdown_value_picked_with_the_mouse(window, panel):
@@ -172,7 +184,7 @@ def test_every_dropdown_value_picked_with_the_mouse(window, panel):
         order = [v for v in items if v != default] + [default]
         for i, value in enumerate(order):
             panel.pick(socket, value, items, shot=f"window-menu-{socket}" if i == 0 else None)
-            got = _state(window)[socket]
+            got = _settled(window, socket, value)
             window.xdotool("mousemove", *_neutral(window))
             if i == 0:
                 window.screenshot(f"window-picked-{socket}-{value}")
@@ -209,9 +221,10 @@ out["exported_clamp"] = [float(i["sample_clamp_direct"]), float(i["sample_clamp_
     _f12(window, work / "f12_default.exr", "F12 (defaults)")
     energies = _values(window, "light_tree_energy")
     panel.pick("light_tree_energy", "unscaled", energies)
-    assert _state(window)["light_tree_energy"] == "unscaled"
+    assert _settled(window, "light_tree_energy", "unscaled") == "unscaled"
     _f12(window, work / "f12_unscaled.exr", "F12 (unscaled)")
     panel.pick("light_tree_energy", "scaled", energies)
+    assert _settled(window, "light_tree_energy", "scaled") == "scaled"
     panel.pick("engine", "CYCLES", _engines(window))
     window.wait_for(lambda: _state(window)["engine"] == "CYCLES", 5, "the engine")
     _f12(window, work / "f12_stock.exr", "F12 (stock Cycles)")

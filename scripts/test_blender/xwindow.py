@@ -20,7 +20,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 RESULTS = Path(os.environ.get("LTAB_RESULTS", "/tmp/results"))
-PROBE_KEY = "ctrl+shift+alt+F5"
+PROBE_KEY = "ctrl+shift+alt+F5"   # harness.PROBE_KEY
 
 # Blender 4.3's default theme, as the screenshots show it: a dropdown menu's background and the
 # highlighted item (the current value), sampled at a column right of the items' text.
@@ -113,8 +113,20 @@ class BlenderWindow:
     def xdotool(self, *args: object) -> None:
         subprocess.run(["xdotool", *map(str, args)], env=self.env, check=True)
 
-    def click(self, x: int, y: int, settle: float = 0.4) -> None:
-        self.xdotool("mousemove", x, y, "sleep", 0.15, "click", 1)
+    def settle(self) -> None:
+        """Return once Blender has handled the input sent so far, and the mouse moves it adds
+        after that: two round trips through the harness's timer, which runs between batches
+        of events."""
+        self.py("out['ok'] = True")
+        self.py("out['ok'] = True")
+
+    def click(self, x: int, y: int, settle: float = 0.2) -> None:
+        """Move, let Blender enter the button under the mouse, then click (a click on a
+        loaded machine could otherwise land on the button the mouse left)."""
+        self.xdotool("mousemove", x - 1, y)
+        self.xdotool("mousemove", x, y)
+        self.settle()
+        self.xdotool("click", 1)
         time.sleep(settle)
 
     def key(self, name: str, x: int | None = None, y: int | None = None) -> None:
@@ -186,48 +198,67 @@ with bpy.context.temp_override(window=window, area=area):
 
     # -- finding things ---------------------------------------------------------------------
     def rows(self, x: int, y_range: Iterable[int] | None = None) -> dict[str, tuple[int, int]]:
-        """Hover down the column x, probing at each step: property or operator → the rows
-        (top, bottom) where the probe found it, in screen pixels. A step of 10 pixels hits
-        every row (they are 17 or more high); X delivers the moves and keys in order, so no
-        pauses are needed between them."""
-        probe = self.ui_dir / "probe.jsonl"
-        probe.unlink(missing_ok=True)
-        ys = list(y_range or range(0, self.height, 10))
-        commands: list[object] = []
-        for y in ys:
-            commands += ["mousemove", x, y, "key", PROBE_KEY]
-        self.xdotool(*commands)
-        # Every probe answers unless Blender drops a key (then: the count stops growing).
-        counts: list[int] = []
-
-        def settled() -> bool:
-            counts.append(len(probe.read_text().splitlines()) if probe.exists() else 0)
-            return counts[-1] >= len(ys) or (len(counts) > 20 and counts[-1] == counts[-21] > 0)
-        self._wait(settled, 30, "the probes")
+        """Hover down the column x, probing every 10 pixels (rows are 17 or more high):
+        property or operator → the rows (top, bottom) where the probe found it, in screen
+        pixels."""
         found: dict[str, tuple[int, int]] = {}
-        for record in map(json.loads, probe.read_text().splitlines()):
+        for y in y_range or range(0, self.height, 10):
+            record = self.probe(x, y)
             name = record["prop"] or record["op"]
-            if not name:
-                continue
-            y = self.height - 1 - record["y"]     # Blender's window y runs upwards
-            top, bottom = found.get(name, (y, y))
-            found[name] = (min(top, y), max(bottom, y))
+            if name:
+                top, bottom = found.get(name, (y, y))
+                found[name] = (min(top, y), max(bottom, y))
         return found
 
+    def probe(self, x: int, y: int) -> dict:
+        """What the harness's probe key reports with the mouse at (x, y). Blender leaves the
+        old button on the mouse move and enters the new one on a mouse move it adds after
+        handling the events it has (and X merges queued moves): the first probe may still see
+        the old button, the second, sent once the first was handled, sees the new one."""
+        path = self.ui_dir / "probe.jsonl"
+
+        def count() -> int:
+            return len(path.read_text().splitlines()) if path.exists() else 0
+
+        n = count()
+        self.xdotool("mousemove", x, y, "key", PROBE_KEY)
+        self._wait(lambda: count() > n, 20, "the probe", poll=0.005)
+        self.xdotool("key", PROBE_KEY)
+        self._wait(lambda: count() > n + 1, 20, "the probe", poll=0.005)
+        record = json.loads(path.read_text().splitlines()[n + 1])
+        assert self.height - 1 - record["y"] == y, (record, y)   # Blender's y runs upwards
+        return record
+
     def open_menu_items(self, row: tuple[int, int], x: int, count: int,
-                        shot: str | None = None) -> list[int]:
+                        shot: str | None = None, timeout: float = 10) -> list[int]:
         """Click the dropdown in `row` at x and return the y of each of its `count` items. The
-        menu must open downwards (the panel leaves room below)."""
-        self.click(x, (row[0] + row[1]) // 2, settle=0.6)
-        image = self.grab().astype(np.int32)
+        menu must open downwards (the panel leaves room below). A loaded machine draws the
+        menu late: the screen is read until two reads agree."""
+        self.click(x, (row[0] + row[1]) // 2)
+        end = time.monotonic() + timeout
+        previous: list[int] | None = None
+        while True:
+            try:
+                lines = self._menu_lines(self.grab().astype(np.int32), row, count)
+                if lines == previous:
+                    break
+                previous = lines
+            except AssertionError:
+                if time.monotonic() > end:
+                    raise
+            time.sleep(0.2)
         if shot:
             self.screenshot(shot)
+        return lines
+
+    def _menu_lines(self, image: np.ndarray, row: tuple[int, int], count: int) -> list[int]:
+        """The y of each item of the dropdown menu open under `row`, from a screenshot."""
         column = int(self.width * 0.93)       # inside the menu, right of any item text
         # The menu's top padding is plain background; the open button above it is blue.
         top = next((y for y in range(row[1] + 1, row[1] + 24)
                     if _is_menu_background(image[y, column])), None)
         if top is None:
-            raise AssertionError(f"no menu opened below the dropdown at y={row} (x={x})")
+            raise AssertionError(f"no menu opened below the dropdown at y={row}")
         bottom = top
         while bottom + 1 < self.height and _is_menu(image[bottom + 1, column]):
             bottom += 1
@@ -237,28 +268,28 @@ with bpy.context.temp_override(window=window, area=area):
         # Rows with text, grouped into lines; an accelerator's underline sits a pixel or two
         # under its letters, items are about a text height apart.
         has_text = (image[top:bottom + 1, left + 2:column].max(axis=2) >= TEXT_MIN).any(axis=1)
-        rows = [top + i for i in np.flatnonzero(has_text)]
         groups: list[list[int]] = []
-        for y in rows:
+        for y in (top + int(i) for i in np.flatnonzero(has_text)):
             if groups and y - groups[-1][-1] <= 4:
                 groups[-1].append(y)
             else:
                 groups.append([y])
-        lines = [(g[0] + g[-1]) // 2 for g in groups]
-        if len(lines) != count:
-            raise AssertionError(f"the menu at y {top}..{bottom} shows {len(lines)} lines of "
-                                 f"text (rows {groups}), the enum has {count} items")
-        return lines
+        if len(groups) != count:
+            raise AssertionError(f"the menu at y {top}..{bottom} shows {len(groups)} lines of "
+                                 f"text (rows {[(g[0], g[-1]) for g in groups]}), the enum "
+                                 f"has {count} items")
+        return [(g[0] + g[-1]) // 2 for g in groups]
 
     def pick(self, row: tuple[int, int], x: int, items: list[str], value: str,
              shot: str | None = None) -> None:
         """Pick `value` from the dropdown in `row` with the mouse: open it, click the item."""
         lines = self.open_menu_items(row, x, len(items), shot)
-        self.click(x, lines[items.index(value)], settle=0.5)
+        self.click(x, lines[items.index(value)])
 
     # -- waiting ----------------------------------------------------------------------------
     @staticmethod
-    def _wait(predicate: Callable[[], bool], timeout: float, what: str) -> None:
+    def _wait(predicate: Callable[[], bool], timeout: float, what: str,
+              poll: float = 0.05) -> None:
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             try:
@@ -266,7 +297,7 @@ with bpy.context.temp_override(window=window, area=area):
                     return
             except (OSError, ValueError):
                 pass
-            time.sleep(0.05)
+            time.sleep(poll)
         raise RuntimeError(f"timed out after {timeout:.0f} s waiting for {what}")
 
     def wait_for(self, predicate: Callable[[], bool], timeout: float, what: str) -> None:
