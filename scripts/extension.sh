@@ -3,7 +3,9 @@
 # `blender --command extension build` (Debian trixie's blender 4.3.2, in the root of
 # scripts/trixie_root.sh) from addon/light_tree_ab/ with the relocatable patched Cycles of
 # `make bundle` inside as cycles_bundle/. `extension validate` must pass on the source folder
-# and on the zip. The zip is written under a temporary name and renamed when complete.
+# and on the zip. Also dist/light_tree_ab-<version>-linux_x64-legacy.zip: the same files in a
+# light_tree_ab/ folder, without the manifest, for Install from Disk as a legacy add-on.
+# Both are written under temporary names and renamed when complete.
 #
 #   scripts/extension.sh [BUNDLE_DIR] [DIST_DIR]   (defaults build/bundle/cycles_bundle, dist)
 set -euo pipefail
@@ -15,9 +17,10 @@ die() { echo "extension: $*" >&2; exit 1; }
 version=$(sed -n 's/^version = "\(.*\)"$/\1/p' "$here/addon/light_tree_ab/blender_manifest.toml")
 [ -n "$version" ] || die "no version in addon/light_tree_ab/blender_manifest.toml"
 name=light_tree_ab-$version-linux_x64.zip
+legacy=light_tree_ab-$version-linux_x64-legacy.zip
 mkdir -p "$dist"
 # Up to date: nothing in the add-on or the bundle is newer than the zip.
-if [ -f "$dist/$name" ] && [ -z "$(find "$here/addon/light_tree_ab" "$bundle" "$0" -newer "$dist/$name" \
+if [ -f "$dist/$name" ] && [ -f "$dist/$legacy" ] && [ -z "$(find "$here/addon/light_tree_ab" "$bundle" "$0" -newer "$dist/$name" \
       -not -path '*/__pycache__*' -print -quit)" ]; then
   echo "extension: $dist/$name is up to date"; exit 0
 fi
@@ -34,7 +37,15 @@ trap 'rm -rf "$out"' EXIT
   blender --command extension validate "$stage"
   blender --command extension build --split-platforms --source-dir "$stage" --output-dir /out
   blender --command extension validate /out/'"$name"'
+  # The legacy add-on: what the extension ships (its [build] excludes), minus the manifest.
+  mkdir -p /tmp/legacy
+  python3 -c "import zipfile, sys; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])" \
+    /out/'"$name"' /tmp/legacy/light_tree_ab
+  rm /tmp/legacy/light_tree_ab/blender_manifest.toml
+  cd /tmp/legacy && python3 -m zipfile -c /out/'"$legacy"' light_tree_ab
 '
-[ -f "$out/$name" ] || die "blender did not write $name (it wrote: $(ls "$out"))"
-mv "$out/$name" "$dist/$name"
-echo "extension: $dist/$name ($(du -h "$dist/$name" | cut -f1))"
+for f in "$name" "$legacy"; do
+  [ -f "$out/$f" ] || die "no $f was written (there is: $(ls "$out"))"
+  mv "$out/$f" "$dist/$f"
+  echo "extension: $dist/$f ($(du -h "$dist/$f" | cut -f1))"
+done

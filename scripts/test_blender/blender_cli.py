@@ -25,11 +25,13 @@ def package_entries(package: str) -> list[str]:
 
 
 def blender(args: Sequence[str], hide: Sequence[str] = (), timeout: float = 600,
-            cwd: Path | None = None) -> subprocess.CompletedProcess:
-    """Run `blender ARGS` (stdout and stderr together), without the Debian packages `hide`."""
+            home: Path | None = None) -> subprocess.CompletedProcess:
+    """Run `blender ARGS` without the Debian packages `hide`, in HOME `home` (default: the
+    one the extension is installed in)."""
     cmd = ["blender", *args]
+    env = {**os.environ, "HOME": str(home)} if home else None
     if not hide:
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=cwd)
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
     with tempfile.TemporaryDirectory(prefix="ltab-hide-") as tmp:
         upper, work = Path(tmp) / "upper", Path(tmp) / "work"
         upper.mkdir()
@@ -45,7 +47,7 @@ def blender(args: Sequence[str], hide: Sequence[str] = (), timeout: float = 600,
         # the root's namespace (in_trixie.sh) is private already.
         return subprocess.run(["unshare", "-m", "--propagation", "unchanged", "/bin/sh", "-c",
                                f'{mount} && exec "$@"', "sh", *cmd],
-                              capture_output=True, text=True, timeout=timeout, cwd=cwd)
+                              capture_output=True, text=True, timeout=timeout, env=env)
 
 
 def install_extension(zip_path: Path) -> subprocess.CompletedProcess:

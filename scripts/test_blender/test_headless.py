@@ -48,6 +48,32 @@ def test_zip_renders_with_nothing_else_installed(installed, no_project_build, tm
     assert os.access(bundled, os.X_OK)
 
 
+def test_legacy_zip_installs_and_renders(no_project_build, tmp_path):
+    """The legacy add-on zip, installed as Preferences ▸ Add-ons ▸ Install from Disk does
+    (preferences.addon_install), in a HOME of its own, renders through its own bundle."""
+    blend = copy_blend("point", tmp_path)
+    out = tmp_path / "f12.exr"
+    script = textwrap.dedent(f"""
+        import bpy, sys
+        bpy.ops.preferences.addon_install(filepath={os.environ["LTAB_LEGACY_ZIP"]!r})
+        bpy.ops.preferences.addon_enable(module="light_tree_ab")
+        from light_tree_ab import properties
+        sc = bpy.context.scene
+        print("CHECK binary", properties.binary_path(sc.light_tree_ab))
+        sc.render.engine = "LIGHT_TREE_AB"
+        sc.render.resolution_percentage = 20
+        sc.cycles.samples = 4
+        sc.render.image_settings.file_format = "OPEN_EXR"
+        sc.render.filepath = {str(out)!r}
+        bpy.ops.render.render(write_still=True)
+        """)
+    proc = blender(["-b", str(blend), "--python-expr", script], home=tmp_path / "home")
+    legacy = tmp_path / "home" / ".config" / "blender" / "4.3" / "scripts" / "addons"
+    assert f"CHECK binary {legacy / 'light_tree_ab' / 'cycles_bundle' / 'cycles'}" in \
+        proc.stdout, proc.stdout[-3000:] + proc.stderr[-2000:]
+    assert out.is_file() and out.stat().st_size > 1000
+
+
 def test_ab_render_in_real_blender(installed, no_project_build, tmp_path):
     blend = copy_blend("figure1", tmp_path)
     out = tmp_path / "ab"
