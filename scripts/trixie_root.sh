@@ -51,4 +51,6 @@ if [ "$(cat "$root/.ltab-packages" 2>/dev/null)" != "$want" ]; then
   ' _ "$root" "${packages[@]}" >&2 || die "apt-get install in $root failed"
   printf '%s' "$want" > "$root/.ltab-packages"
 fi
+# A real system's /etc/mtab (Blender's file browser reads it); debootstrap's minbase has none.
+[ -e "$root/etc/mtab" ] || [ -L "$root/etc/mtab" ] || ln -s ../proc/self/mounts "$root/etc/mtab"
 echo "$root"

@@ -22,15 +22,9 @@ MODULES = {"python3-numpy": "numpy", "python3-openimageio": "OpenImageIO",
            "python3-matplotlib": "matplotlib"}
 
 
-def test_zip_renders_with_nothing_else_installed(installed, no_project_build, tmp_path):
-    """F12's code path (bpy.ops.render.render with the add-on's engine) in `blender -b`, the
-    binary found by the lookup alone: the bundle inside the installed extension."""
-    blend = copy_blend("point", tmp_path)
-    out = tmp_path / "f12.exr"
-    bundled = installed / "cycles_bundle" / "cycles"
-    executable_before = os.access(bundled, os.X_OK)
-    script = textwrap.dedent(f"""
-        import bpy
+def _f12_script(out: Path, before: str = "") -> str:
+    """F12's code path (bpy.ops.render.render with the add-on's engine), small, into `out`."""
+    return textwrap.dedent(before) + textwrap.dedent(f"""
         sc = bpy.context.scene
         sc.render.engine = "LIGHT_TREE_AB"
         sc.render.resolution_percentage = 20
@@ -39,7 +33,16 @@ def test_zip_renders_with_nothing_else_installed(installed, no_project_build, tm
         sc.render.filepath = {str(out)!r}
         bpy.ops.render.render(write_still=True)
         """)
-    proc = blender(["-b", str(blend), "--python-expr", script])
+
+
+def test_zip_renders_with_nothing_else_installed(installed, no_project_build, tmp_path):
+    """F12 in `blender -b`, the binary found by the lookup alone: the bundle inside the
+    installed extension."""
+    blend = copy_blend("point", tmp_path)
+    out = tmp_path / "f12.exr"
+    bundled = installed / "cycles_bundle" / "cycles"
+    executable_before = os.access(bundled, os.X_OK)
+    proc = blender(["-b", str(blend), "--python-expr", _f12_script(out, "import bpy\n")])
     assert out.is_file(), proc.stdout[-3000:]
     assert out.stat().st_size > 1000
     # Blender's installer unpacks with zipfile, which drops the executable bit; the add-on
@@ -53,19 +56,12 @@ def test_legacy_zip_installs_and_renders(no_project_build, tmp_path):
     (preferences.addon_install), in a HOME of its own, renders through its own bundle."""
     blend = copy_blend("point", tmp_path)
     out = tmp_path / "f12.exr"
-    script = textwrap.dedent(f"""
-        import bpy, sys
+    script = _f12_script(out, f"""
+        import bpy
         bpy.ops.preferences.addon_install(filepath={os.environ["LTAB_LEGACY_ZIP"]!r})
         bpy.ops.preferences.addon_enable(module="light_tree_ab")
         from light_tree_ab import properties
-        sc = bpy.context.scene
-        print("CHECK binary", properties.binary_path(sc.light_tree_ab))
-        sc.render.engine = "LIGHT_TREE_AB"
-        sc.render.resolution_percentage = 20
-        sc.cycles.samples = 4
-        sc.render.image_settings.file_format = "OPEN_EXR"
-        sc.render.filepath = {str(out)!r}
-        bpy.ops.render.render(write_still=True)
+        print("CHECK binary", properties.binary_path(bpy.context.scene.light_tree_ab))
         """)
     proc = blender(["-b", str(blend), "--python-expr", script], home=tmp_path / "home")
     legacy = tmp_path / "home" / ".config" / "blender" / "4.3" / "scripts" / "addons"
