@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Build the standalone CPU Cycles twice from one pinned base source, with the same flags:
+# Build the standalone CPU Cycles from one pinned base source, with the same flags:
 #   build/unpatched/bin/cycles   the control (bit-identity, overhead)
 #   build/patched/bin/cycles     the base with cycles_patch/series applied (+ its GoogleTests)
+#   build/oracle/bin/cycles      the same tree with WITH_CYCLES_LIGHT_SELECTION_ORACLE (measurement)
 # Idempotent: source trees are re-made only when BASE or the series changed; ninja + ccache do
 # the rest. Environment: CYCLES_BASE_SOURCE (own Blender v4.3.2 tree), BUILD_DIR (default build),
 # LTAB_CACHE (tarball/ccache cache), LTAB_SKIP_DEPS=1 (do not apt-get), CMAKE_ARGS (extra CMake
-# flags for both builds, split at spaces, e.g. CMAKE_ARGS=-DPYTHON_VERSION=3.13 on trixie).
+# flags for all builds, split at spaces, e.g. CMAKE_ARGS=-DPYTHON_VERSION=3.13 on trixie).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$here/build}
@@ -63,24 +64,34 @@ export CCACHE_DIR=${CCACHE_DIR:-$cache/ccache}
 # Relative paths in the cache key: files the series leaves alone hit the cache across both trees.
 export CCACHE_BASEDIR=$build/src CCACHE_NOHASHDIR=1 CCACHE_MAXSIZE=${CCACHE_MAXSIZE:-5G}
 
-for variant in unpatched patched; do
+# build/oracle: the patched tree with the oracle light selection compiled in (a measurement-only
+# kernel, `light_selection_oracle`); only the kernel and light.cpp differ, the rest hits the cache.
+for variant in unpatched patched oracle; do
   bdir=$build/$variant
+  src=$build/src/$variant
+  flags=("${cmake_flags[@]}")
+  key=$flags_key
+  if [ $variant = oracle ]; then
+    src=$build/src/patched
+    flags+=(-DWITH_CYCLES_LIGHT_SELECTION_ORACLE=ON)
+    key="$flags_key"$'\n'-DWITH_CYCLES_LIGHT_SELECTION_ORACLE=ON
+  fi
   targets=(cycles)
   # The series' own GoogleTests: every intern/cycles/test/*_test.cpp a patch adds is one
   # executable bin/tests/cycles_<name>_test (WITH_TESTS_SINGLE_BINARY=OFF).
   [ $variant = patched ] && targets+=($(series_tests | sed 's#^#bin/tests/#'))
   # A build configured before the stamp existed was configured with the default flags.
   configured=$(cat "$bdir/.ltab-cmake-flags" 2>/dev/null || printf '%s' "$default_key")
-  if [ ! -f "$bdir/build.ninja" ] || [ "$configured" != "$flags_key" ]; then
+  if [ ! -f "$bdir/build.ninja" ] || [ "$configured" != "$key" ]; then
     echo "build: configuring $variant${CMAKE_ARGS:+ (CMAKE_ARGS: $CMAKE_ARGS)}"
     mkdir -p "$bdir"
-    cmake -S "$build/src/$variant" -B "$bdir" "${cmake_flags[@]}" > "$bdir.configure.log" 2>&1 ||
+    cmake -S "$src" -B "$bdir" "${flags[@]}" > "$bdir.configure.log" 2>&1 ||
       { tail -40 "$bdir.configure.log" >&2; echo "build: cmake configure of $variant failed (log: $bdir.configure.log)" >&2; exit 1; }
-    printf '%s' "$flags_key" > "$bdir/.ltab-cmake-flags"
+    printf '%s' "$key" > "$bdir/.ltab-cmake-flags"
   fi
   echo "build: ninja ${targets[*]} ($variant)"
   ninja -C "$bdir" "${targets[@]}"
   [ -x "$bdir/bin/cycles" ] || { echo "build: $bdir/bin/cycles was not produced" >&2; exit 1; }
 done
 series_tests > "$build/patched/series-tests.txt"
-echo "build: OK  $build/patched/bin/cycles  $build/unpatched/bin/cycles"
+echo "build: OK  $build/patched/bin/cycles  $build/unpatched/bin/cycles  $build/oracle/bin/cycles"
