@@ -53,10 +53,12 @@ SOCKETS: dict[str, Socket] = {
                                 "sky_sun": "pi*L", "mesh_textured": "area",
                                 "unnormalized": "unnormalized"},
                    # scaled -> exact: the spread's peak (and the kernel falloff), the
-                   # normalize-off terms and a sky texture's sun disc; the rest of the
-                   # background stays as scaled (measured).
+                   # normalize-off terms, a sky texture's sun disc, textured emission, and the
+                   # world counted once (without its shader's estimate a second time: a change
+                   # wherever the world's strength times colour is not 1).
                    "exact": {"area_spread": "spread peak", "unnormalized": "unnormalized",
-                             "sky_sun": "sun irradiance", "mesh_textured": "triangle mean"},
+                             "sky_sun": "sun irradiance", "mesh_textured": "triangle mean",
+                             "background": "world once"},
                },
                "Emitter energy in the light tree: raw strength (the design note's 'before'), "
                "strength times each kernel's eval_fac scaling (upstream), or the peak of each "
