@@ -190,8 +190,8 @@ def test_every_dropdown_value_picked_with_the_mouse(window, panel):
                 window.screenshot(f"window-picked-{socket}-{value}")
             assert got == value, (f"picked {socket}={value} from the menu, the property reads "
                                   f"{got!r}; Blender's log: " +
-                                  " | ".join(l for l in window.log.read_text().splitlines()
-                                             if "matches no enum" in l))
+                                  " | ".join(sorted({l for l in window.log.read_text().splitlines()
+                                                     if "matches no enum" in l})))
             picked += 1
     assert picked == sum(len(_values(window, s)) for s in SOCKETS) >= 7
     assert "matches no enum" not in window.log.read_text()
