@@ -11,6 +11,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 root=${LTAB_TRIXIE_ROOT:-${LTAB_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/light-tree-ab}/trixie-root}
 die() { echo "in_trixie: $*" >&2; exit 1; }
+[ "$(id -u)" -eq 0 ] || die "needs root (mount namespace, bind mounts, chroot)"
 [ -x "$root/usr/bin/blender" ] || die "no trixie root with blender at $root (run scripts/trixie_root.sh)"
 
 binds=() envs=()
