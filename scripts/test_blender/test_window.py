@@ -20,7 +20,6 @@ from conftest import copy_blend
 from xwindow import BlenderWindow
 
 ADDON = "bl_ext.user_default.light_tree_ab"
-SOCKETS = ("light_tree_energy", "background_energy", "light_tree_point_realign")
 
 def _items(window: BlenderWindow, owner: str, prop: str) -> list[str]:
     """A dropdown's items in its menu's order. Dynamic enums (the engine list, the add-on's
@@ -46,7 +45,9 @@ def _state(window: BlenderWindow) -> dict:
     return window.py(f"""
 s = bpy.context.scene
 out["engine"] = s.render.engine
-out.update({{n: getattr(s.light_tree_ab, n) for n in {SOCKETS!r}}})
+import importlib
+out.update({{n: getattr(s.light_tree_ab, n)
+            for n in importlib.import_module("{ADDON}.variants").SOCKETS}})
 job = bpy.context.window_manager.light_tree_ab_job
 out["job"] = [job.running, job.fraction, job.text]
 out["windows"] = len(bpy.context.window_manager.windows)
@@ -62,6 +63,14 @@ def _settled(window: BlenderWindow, prop: str, expected: str, timeout: float = 5
     except RuntimeError:
         pass
     return _state(window)[prop]
+
+
+def _sockets(window: BlenderWindow) -> list[str]:
+    """The variant sockets of the installed add-on (one dropdown each)."""
+    return window.py(f"""
+import importlib
+out["sockets"] = list(importlib.import_module("{ADDON}.variants").SOCKETS)
+""")["sockets"]
 
 
 def _neutral(window: BlenderWindow) -> tuple[int, int]:
@@ -166,7 +175,7 @@ def test_default_layout_shows_the_panel(window):
     window.screenshot("window-default-layout")
     # The factory layout's Properties editor fills the lower right: probe its value column.
     props = window.rows(int(window.width * 0.93), range(window.height // 3, window.height, 10))
-    assert set(SOCKETS) <= set(props), sorted(props)
+    assert set(_sockets(window)) <= set(props), sorted(props)
 
 
 def test_every_dropdown_value_picked_with_the_mouse(window, panel):
@@ -177,7 +186,9 @@ def test_every_dropdown_value_picked_with_the_mouse(window, panel):
     window.wait_for(lambda: _state(window)["engine"] == "LIGHT_TREE_AB", 5, "the engine")
     panel.scan()
     picked = 0
-    for socket in SOCKETS:
+    sockets = _sockets(window)
+    assert len(sockets) >= 3
+    for socket in sockets:
         items = _values(window, socket)
         default = _state(window)[socket]
         # Every value, the default last: the next tests start from the defaults.
@@ -193,7 +204,7 @@ def test_every_dropdown_value_picked_with_the_mouse(window, panel):
                                   " | ".join(sorted({l for l in window.log.read_text().splitlines()
                                                      if "matches no enum" in l})))
             picked += 1
-    assert picked == sum(len(_values(window, s)) for s in SOCKETS) >= 7
+    assert picked == sum(len(_values(window, s)) for s in sockets) >= 7
     assert "matches no enum" not in window.log.read_text()
 
 
