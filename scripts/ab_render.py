@@ -94,10 +94,8 @@ def main(argv: list[str]) -> int:
         print(f"ab_render: warning: {warning}")
     for s in done.result.skipped:
         print(f"ab_render: not rendered: {s.socket}={s.value}: {s.reason}")
-    base = done.result.variants[0]
-    for v in done.result.variants:
-        print(f"ab_render: {v.label:48s} relMSE {sum(v.relmse) / len(v.relmse):.5f}  "
-              f"time {v.time:.3f} s  efficiency ratio {base.efficiency / v.efficiency:.3f}")
+    for line in done.summary:
+        print(f"ab_render: {line}")
     print(f"ab_render: wrote {done.files['md']}, {done.files['json'].name}, "
           f"{done.files['png'].name}")
     return 0

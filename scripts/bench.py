@@ -43,11 +43,13 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 
 from light_tree_ab import builtin_scenes, compare, runner, variants  # noqa: E402
+from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_bytes_atomic, write_text_atomic  # noqa: E402
 
 REPO = runner.REPO_ROOT
 STOCK = "stock bpy 4.3.0"
 DEFAULT = "default"
+TREE_OFF_LINE = TREE_OFF.label   # rendered for every scene, beside the default
 QUICK = {"scenes": "narrow_spread,sun_sky,blend_files/point.blend", "samples": "4,16",
          "seeds": 2, "reference_samples": 128, "width": 48, "height": 36}
 # The default run: the .blend suite of blend_files/ (made by scripts/make_scenes.py). The
@@ -257,7 +259,7 @@ def variant_label(socket: str | None, value: str | None) -> str:
 
 
 def cell_path(out: Path, scene: str, label: str, spp: int, seed: int) -> Path:
-    safe = label.replace("=", "-").replace(" ", "_")
+    safe = TREE_OFF.key if label == TREE_OFF_LINE else label.replace("=", "-").replace(" ", "_")
     return out / "cells" / scene / f"{safe}-{spp}spp-seed{seed}.json"
 
 
@@ -290,7 +292,7 @@ def run(args: argparse.Namespace) -> Path:
             else:
                 skipped.append((sc.name, variant_label(n, v)))
         plan.append((sc, vs))
-    total = sum(len(vs) + (1 if sc.blend and not args.no_stock else 0) for sc, vs in plan) \
+    total = sum(len(vs) + 1 + (1 if sc.blend and not args.no_stock else 0) for sc, vs in plan) \
         * len(args.ladder) * args.seeds
     bar = tqdm(total=total, desc="bench", unit="cell", dynamic_ncols=True, file=sys.stderr)
     data = {}   # scene -> label -> {"relmse": [spp][seed], "time": [spp][seed]}
@@ -307,6 +309,7 @@ def run(args: argparse.Namespace) -> Path:
         ref = compare.read_rgb(ref_path)
         cell_key = hashlib.sha256(xml_bytes + bin_hash.encode() + key.encode()).hexdigest()[:16]
         labels = [variant_label(n, v) for n, v in vs]
+        labels.insert(1, TREE_OFF_LINE)
         if sc.blend and not args.no_stock:
             labels.append(STOCK)
         data[sc.name] = {lab: {"relmse": [[None] * args.seeds for _ in args.ladder],
@@ -348,10 +351,12 @@ def render_cell(sc: Scene, lab: str, vs, spp: int, seed: int, binary: Path, ref,
                                         "samples": spp, "seed": seed + 1})
             t = res["time"]
         else:
-            n, v = dict((variant_label(a, b), (a, b)) for a, b in vs)[lab]
+            n, v = dict((variant_label(a, b), (a, b)) for a, b in vs).get(lab, (None, None))
+            integrator = TREE_OFF.integrator if lab == TREE_OFF_LINE else {}
             res = runner.render(runner.RenderJob(sc.xml, exr, spp, seed + 1,
                                                  {n: v} if n else {}, binary=binary,
-                                                 extra_integrator=runner.UNCLAMPED))
+                                                 extra_integrator={**runner.UNCLAMPED,
+                                                                   **integrator}))
             if res.render_time is None:
                 raise BenchError(f"{binary} printed no 'Render time'; is it the patched build?")
             t = res.render_time
@@ -373,6 +378,7 @@ def write_outputs(out: Path, args, scenes, data, skipped) -> None:
     for sc in scenes:
         d = data[sc.name]
         E_d, T_d = np.array(d[DEFAULT]["relmse"]), np.array(d[DEFAULT]["time"])
+        eff_off = 1.0 / (np.array(d[TREE_OFF_LINE]["relmse"]) * np.array(d[TREE_OFF_LINE]["time"]))
         fig, ax = plt.subplots(figsize=(6.4, 4.8), dpi=100)
         for lab, v in d.items():
             E, T = np.array(v["relmse"], float), np.array(v["time"], float)
@@ -383,13 +389,18 @@ def write_outputs(out: Path, args, scenes, data, skipped) -> None:
                 t_m, t_ci = compare.mean_ci(list(T[k]))
                 eff = [1.0 / (e * t) for e, t in zip(E[k], T[k])]
                 f_m, f_ci = compare.mean_ci(eff)
+                # Paired by seed: the same seed index renders both at this ladder step.
+                off_m, off_ci = compare.paired_ratio_ci(eff, list(eff_off[k]))
                 rows.append({"scene": sc.name, "variant": lab, "spp": spp,
                              "relmse": e_m, "relmse_ci": e_ci, "time_s": t_m, "time_ci": t_ci,
-                             "efficiency": f_m, "efficiency_ci": f_ci})
+                             "efficiency": f_m, "efficiency_ci": f_ci,
+                             "efficiency_ratio_vs_tree_off": off_m,
+                             "efficiency_ratio_vs_tree_off_ci": off_ci})
             ci = np.array([compare.mean_ci(list(E[k]))[1] for k in range(len(args.ladder))])
-            style = {"linestyle": "--", "color": "black"} if lab == STOCK else {}
-            ax.errorbar(mt, me, yerr=ci, marker="o", markersize=3, capsize=2, label=lab,
-                        **style)
+            style = ({"linestyle": "--", "color": "black"} if lab == STOCK else
+                     {"linestyle": ":", "color": "grey"} if lab == TREE_OFF_LINE else {})
+            ax.errorbar(mt, me, yerr=ci, marker="o", markersize=3, capsize=2,
+                        label=TREE_OFF.short if lab == TREE_OFF_LINE else lab, **style)
             if lab == DEFAULT:
                 continue
             for k, spp in enumerate(args.ladder):
@@ -420,12 +431,17 @@ def write_outputs(out: Path, args, scenes, data, skipped) -> None:
               f"resolution that fits), {args.seeds} seeds, ladder {','.join(map(str, args.ladder))} "
               f"spp, reference {args.reference_samples} spp by the unpatched control; ± is a 95 % "
               f"confidence interval over seeds; time is the renderer's own render time\n")
-    md = [header, "| scene | variant | spp | relMSE | time (s) | efficiency 1/(relMSE·s) |",
-          "|---|---|---|---|---|---|"]
+    md = [header, "| scene | variant | spp | relMSE | time (s) | efficiency 1/(relMSE·s) | "
+          "efficiency ratio vs light tree off |", "|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(f"| {r['scene']} | {r['variant']} | {r['spp']} | {r['relmse']:.4g} ± "
                   f"{r['relmse_ci']:.2g} | {r['time_s']:.3f} ± {r['time_ci']:.3f} | "
-                  f"{r['efficiency']:.4g} ± {r['efficiency_ci']:.2g} |")
+                  f"{r['efficiency']:.4g} ± {r['efficiency_ci']:.2g} | "
+                  f"{r['efficiency_ratio_vs_tree_off']:.3f} ± "
+                  f"{r['efficiency_ratio_vs_tree_off_ci']:.3f} |")
+    md += ["", f"Light tree off: {TREE_OFF.description}. The efficiency ratio vs light tree off "
+           "is a line's efficiency over tree off's at the same samples (above 1: more "
+           "efficient than Cycles without the tree), ± its 95 % interval over seeds, paired."]
     md += ["", "Against the default at each of its ladder points (log-log interpolation between "
            "ladder points; [95 % bootstrap interval over seeds, paired]; * = extrapolated past "
            f"the variant's ladder, by at most {MAX_EXTRAPOLATION}×, beyond which no number: "

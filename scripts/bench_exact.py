@@ -7,7 +7,10 @@ reference, then K seeds of each variant at equal samples, in alternating order. 
 writes (results/bench_exact/<UTC date>/): relMSE mean with a 95 % confidence interval over
 seeds, render time (the patched binary's own "Render time", same process), efficiency
 1 / (relMSE × time) and the exact/scaled ratios with paired-seed confidence intervals, and the
-32×32 regions where `exact` is worse than `scaled` beyond their confidence interval.
+32×32 regions where `exact` is worse than `scaled` beyond their confidence interval. Light tree
+off (`use_light_tree=false`, Cycles' flat distribution) is rendered with the same seeds: its
+relMSE, both variants' efficiency ratios against it, and the regions where the candidate is
+worse than both the base and tree off.
 
     python scripts/bench_exact.py [--seeds 8] [--samples 16] [--scenes narrow_spread,figure1]
     python scripts/bench_exact.py --scenes blend_files/narrow_spread.blend,blend_files/area.blend
@@ -29,6 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # bench.py, for .blend scenes
 
 from light_tree_ab import builtin_scenes, compare, figures, runner, variants  # noqa: E402
+from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
 # Integrator overrides per mode, clamping off in both (runner.UNCLAMPED).
@@ -43,15 +47,12 @@ def region_errors(img: np.ndarray, ref: np.ndarray) -> np.ndarray:
     return err[:h, :w].reshape(h // REGION, REGION, w // REGION, REGION).mean(axis=(1, 3))
 
 
-def paired_ratio_ci(num: list[float], den: list[float]) -> tuple[float, float]:
-    """Ratio of means and the half-width of a 95 % CI by the delta method on paired seeds."""
-    a, b = np.asarray(num), np.asarray(den)
-    ma, mb = a.mean(), b.mean()
-    if len(a) < 2 or mb == 0:
-        return float(ma / mb) if mb else math.nan, math.nan
-    cov = np.cov(a, b, ddof=1)
-    var = (cov[0, 0] / mb**2 - 2 * ma * cov[0, 1] / mb**3 + ma**2 * cov[1, 1] / mb**4) / len(a)
-    return float(ma / mb), float(1.96 * math.sqrt(max(var, 0.0)))
+def regions_worse(cand: list[np.ndarray], base: list[np.ndarray]) -> np.ndarray:
+    """The regions (per-seed region_errors() of two lines, same seeds) where the candidate's
+    mean exceeds the base's by more than the 95 % CI of the paired per-seed difference."""
+    diff = np.stack(cand) - np.stack(base)
+    half = 1.96 * diff.std(axis=0, ddof=1) / math.sqrt(len(cand))
+    return diff.mean(axis=0) > half
 
 
 def main(argv: list[str]) -> int:
@@ -64,6 +65,8 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--width", type=int, default=160)
     ap.add_argument("--height", type=int, default=128)
     ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--cache", type=Path, default=runner.REPO_ROOT / "results" / "references",
+                    help="reference cache folder")
     ap.add_argument("--socket", default="light_tree_energy", choices=sorted(variants.SOCKETS))
     ap.add_argument("--values", default="scaled,exact",
                     help="BASE,CANDIDATE: the ratios are candidate against base")
@@ -93,15 +96,20 @@ def main(argv: list[str]) -> int:
     ref_binary = runner.check_binary(runner.default_binary("unpatched"))
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d")
     out = args.out or runner.REPO_ROOT / "results" / "bench_exact" / f"{stamp}-{args.socket}"
-    cache = runner.REPO_ROOT / "results" / "references"
+    cache = args.cache
     out.mkdir(parents=True, exist_ok=True)
     cache.mkdir(parents=True, exist_ok=True)
 
     rows = []
     b, c = base_v, cand_v
+    off = TREE_OFF.short
     lines = [f"| scene | mode | relMSE {b} | relMSE {c} | relMSE ratio {b}/{c} | "
-             f"time ratio {c}/{b} | efficiency ratio {c}/{b} | 32×32 regions worse |",
-             "|---|---|---|---|---|---|---|---|"]
+             f"time ratio {c}/{b} | efficiency ratio {c}/{b} | 32×32 regions worse | "
+             f"relMSE {off} | efficiency ratio {b}/{off} | efficiency ratio {c}/{off} | "
+             f"32×32 regions worse than {b} and {off} |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    # What each line renders: the variant sockets and the upstream ones on top of the mode's.
+    settings = {**{v: ({args.socket: v}, {}) for v in VARIANTS}, off: ({}, TREE_OFF.integrator)}
     for token in scenes:
         if token.endswith(".blend"):
             # Exported through the add-on's exporter, as the benchmark suite does.
@@ -124,17 +132,19 @@ def main(argv: list[str]) -> int:
                 runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
                                                binary=ref_binary, extra_integrator=extra))
             ref = compare.read_rgb(ref_path)
-            err = {v: [] for v in VARIANTS}
-            tim = {v: [] for v in VARIANTS}
-            reg = {v: [] for v in VARIANTS}
+            err = {v: [] for v in settings}
+            tim = {v: [] for v in settings}
+            reg = {v: [] for v in settings}
             first = {}
             for seed in range(args.seeds):
-                order = VARIANTS if seed % 2 == 0 else VARIANTS[::-1]
+                order = list(settings) if seed % 2 == 0 else list(settings)[::-1]
                 for v in order:
-                    exr = out / f"{scene}-{mode}-{v}-{seed}.exr"
+                    name = TREE_OFF.key if v == off else v
+                    exr = out / f"{scene}-{mode}-{name}-{seed}.exr"
+                    sockets, integrator = settings[v]
                     res = runner.render(runner.RenderJob(
-                        xml, exr, args.samples, seed + 1, {args.socket: v},
-                        binary=binary, extra_integrator=extra))
+                        xml, exr, args.samples, seed + 1, sockets,
+                        binary=binary, extra_integrator={**extra, **integrator}))
                     img = compare.read_rgb(exr)
                     err[v].append(compare.relmse(img, ref))
                     tim[v].append(res.render_time)
@@ -142,39 +152,46 @@ def main(argv: list[str]) -> int:
                     first.setdefault(v, img)
                     if seed:
                         exr.unlink()
-            rel_ratio, rel_ci = paired_ratio_ci(err[base_v], err[cand_v])
-            time_ratio, time_ci = paired_ratio_ci(tim[cand_v], tim[base_v])
-            eff = [1 / (e * t) for e, t in zip(err[cand_v], tim[cand_v])]
-            eff_s = [1 / (e * t) for e, t in zip(err[base_v], tim[base_v])]
-            eff_ratio, eff_ci = paired_ratio_ci(eff, eff_s)
-            # A region is worse when the candidate's mean exceeds the base's by more than the
-            # 95 % CI of the paired per-seed difference.
-            diff = np.stack(reg[cand_v]) - np.stack(reg[base_v])
-            half = 1.96 * diff.std(axis=0, ddof=1) / math.sqrt(args.seeds)
-            worse = int(np.sum(diff.mean(axis=0) > half))
-            total = diff.shape[1] * diff.shape[2]
+            rel_ratio, rel_ci = compare.paired_ratio_ci(err[base_v], err[cand_v])
+            time_ratio, time_ci = compare.paired_ratio_ci(tim[cand_v], tim[base_v])
+            eff = {v: [1 / (e * t) for e, t in zip(err[v], tim[v])] for v in settings}
+            eff_ratio, eff_ci = compare.paired_ratio_ci(eff[cand_v], eff[base_v])
+            base_off, base_off_ci = compare.paired_ratio_ci(eff[base_v], eff[off])
+            cand_off, cand_off_ci = compare.paired_ratio_ci(eff[cand_v], eff[off])
+            worse_base = regions_worse(reg[cand_v], reg[base_v])
+            worse = int(np.sum(worse_base))
+            worse_both = int(np.sum(worse_base & regions_worse(reg[cand_v], reg[off])))
+            total = worse_base.size
             ms, cs = compare.mean_ci(err[base_v])
             me, ce = compare.mean_ci(err[cand_v])
+            mo, co = compare.mean_ci(err[off])
             rows.append([scene, mode, ms, cs, me, ce, rel_ratio, rel_ci, time_ratio, time_ci,
-                         eff_ratio, eff_ci, worse, total])
+                         eff_ratio, eff_ci, worse, total, mo, co, base_off, base_off_ci,
+                         cand_off, cand_off_ci, worse_both])
             line = (f"| {scene} | {mode} | {ms:.4f} ± {cs:.4f} | {me:.4f} ± {ce:.4f} | "
                     f"{rel_ratio:.2f} ± {rel_ci:.2f} | {time_ratio:.3f} ± {time_ci:.3f} | "
-                    f"{eff_ratio:.2f} ± {eff_ci:.2f} | {worse} of {total} |")
+                    f"{eff_ratio:.2f} ± {eff_ci:.2f} | {worse} of {total} | "
+                    f"{mo:.4f} ± {co:.4f} | {base_off:.2f} ± {base_off_ci:.2f} | "
+                    f"{cand_off:.2f} ± {cand_off_ci:.2f} | {worse_both} of {total} |")
             lines.append(line)
             print(line, flush=True)
             figures.side_by_side(out / f"{scene}-{mode}.png",
-                                 [(v, first[v]) for v in VARIANTS], ref,
+                                 [(v, first[v]) for v in settings], ref,
                                  f"{scene} ({mode}), {args.samples} spp, seed 1")
     header = (f"{args.socket}: {cand_v} vs {base_v}, {args.seeds} seeds, {args.samples} spp, "
               f"{args.width}x{args.height}, reference {args.reference_samples} spp; ± is a 95 % "
-              f"confidence interval over seeds (paired for ratios)\n\n")
+              f"confidence interval over seeds (paired for ratios); an efficiency ratio above 1 "
+              f"favours its first line; {off}: {TREE_OFF.description}\n\n")
     table = header + "\n".join(lines) + "\n"
     write_text_atomic(out / "table.md", table)
     with open(out / "table.csv.tmp", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["scene", "mode", f"relmse_{b}", "ci", f"relmse_{c}", "ci",
                     f"relmse_ratio_{b}_over_{c}", "ci", f"time_ratio_{c}_over_{b}", "ci",
-                    f"efficiency_ratio_{c}_over_{b}", "ci", "regions_worse", "regions"])
+                    f"efficiency_ratio_{c}_over_{b}", "ci", "regions_worse", "regions",
+                    "relmse_tree_off", "ci", f"efficiency_ratio_{b}_over_tree_off", "ci",
+                    f"efficiency_ratio_{c}_over_tree_off", "ci",
+                    f"regions_worse_than_{b}_and_tree_off"])
         w.writerows(rows)
     (out / "table.csv.tmp").replace(out / "table.csv")
     print("\n" + table)

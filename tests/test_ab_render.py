@@ -23,13 +23,18 @@ def _run(*args: str) -> subprocess.CompletedProcess:
 
 
 @pytest.fixture(scope="module")
-def figure1(tmp_path_factory, patched) -> Path:
+def figure1_run(tmp_path_factory, patched) -> tuple[Path, str]:
     out = tmp_path_factory.mktemp("ab_figure1")
     proc = _run(str(REPO / "blend_files" / "figure1.blend"), "--variants",
                 "light_tree_energy=unscaled,scaled", "--variants", "background_energy=mean",
                 *FAST, "--out", str(out), "--binary", str(patched))
     assert proc.returncode == 0, proc.stderr
-    return out
+    return out, proc.stdout
+
+
+@pytest.fixture(scope="module")
+def figure1(figure1_run) -> Path:
+    return figure1_run[0]
 
 
 def test_report_has_every_number(figure1):
@@ -52,6 +57,62 @@ def test_report_has_every_number(figure1):
     md = (figure1 / "report.md").read_text()
     assert "| light_tree_energy=unscaled |" in md and "side_by_side.png" in md
     assert (figure1 / "side_by_side.png").stat().st_size > 10_000
+
+
+def test_light_tree_off_row_is_rendered_with_the_tree_off_and_its_ratios_hold(figure1, tmp_path,
+                                                                             patched):
+    """The tree-off row: `use_light_tree=false` renders of the same scene and seeds (the seed-0
+    EXR is what the binary gives for that setting), unlike the tree's, and its ratios follow
+    from the EXRs against the reference and the render times."""
+    from light_tree_ab import compare, runner
+    data = json.loads((figure1 / "report.json").read_text())
+    off, base = data["tree_off"], data["variants"][0]
+    assert off["label"] == "light tree off (flat distribution, Cycles without the tree)"
+    assert off["integrator"] == {"use_light_tree": False}
+    assert len(off["files"]) == 2 and not off["identical_to_default"]
+
+    direct = runner.render(runner.RenderJob(
+        figure1 / "scene.xml", tmp_path / "off.exr", 2, 0, binary=patched,
+        extra_integrator={**runner.UNCLAMPED, "use_light_tree": False}))
+    seed0 = compare.read_rgb(figure1 / off["files"][0])
+    assert compare.bit_identical(seed0, compare.read_rgb(direct.output))
+    assert not compare.bit_identical(seed0, compare.read_rgb(figure1 / base["files"][0]))
+
+    reference = compare.read_rgb(figure1 / data["reference"])
+
+    def efficiency(row: dict) -> float:
+        relmse = [compare.relmse(compare.read_rgb(figure1 / f), reference) for f in row["files"]]
+        assert relmse == pytest.approx(row["per_seed"]["relmse"], rel=1e-12)
+        times = row["per_seed"]["render_time_s"]
+        return 1 / (sum(relmse) / len(relmse) * sum(times) / len(times))
+
+    e_off = efficiency(off)
+    assert off["efficiency_ratio_vs_tree_off"] == pytest.approx(1.0)
+    assert off["equal_time_relmse_ratio"] == pytest.approx(efficiency(base) / e_off)
+    for row in data["variants"]:
+        assert row["efficiency_ratio_vs_tree_off"] == pytest.approx(efficiency(row) / e_off)
+
+    md = (figure1 / "report.md").read_text()
+    assert "| efficiency ratio vs light tree off |" in md
+    line = next(l for l in md.splitlines() if l.startswith(f"| {off['label']} |"))
+    assert line.endswith(f"| {off['equal_time_relmse_ratio']:.3g} | "
+                         f"{off['equal_error_time_ratio']:.3g} | 1 |"), line
+    rows = [l.split(" | ")[0] for l in md.splitlines() if l.startswith("| ") and "---" not in l]
+    assert rows[1:4] == ["| default", f"| {off['label']}", "| light_tree_energy=unscaled"]
+
+
+def test_console_lines_use_the_reports_words(figure1_run):
+    out, stdout = figure1_run
+    data = json.loads((out / "report.json").read_text())
+    lines = [l for l in stdout.splitlines() if "relMSE" in l]
+    rows = [data["variants"][0], data["tree_off"], *data["variants"][1:]]
+    assert len(lines) == len(rows)
+    for line, row in zip(lines, rows):
+        assert line.startswith(f"ab_render: {row['label']} "), line
+        # What the report's table calls them, with its numbers.
+        assert f"equal-time relMSE ratio {row['equal_time_relmse_ratio']:.3g} " in line, line
+        assert line.endswith(f"efficiency ratio vs light tree off "
+                             f"{row['efficiency_ratio_vs_tree_off']:.3g}"), line
 
 
 def test_a_toggle_that_cannot_change_the_scene_is_not_rendered(tmp_path, patched):

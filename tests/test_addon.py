@@ -204,10 +204,19 @@ def test_render_ab_from_a_script_writes_the_report(tmp_path, patched):
         ab = s.light_tree_ab
         ab.ab_samples, ab.ab_seeds, ab.ab_reference_samples = 2, 2, 8
         ab.ab_output = {str(tmp_path / "ab") + "/"!r}
-        out["result"] = list(bpy.ops.light_tree_ab.render_ab())
+        import contextlib, io
+        console = io.StringIO()
+        with contextlib.redirect_stdout(console):
+            out["result"] = list(bpy.ops.light_tree_ab.render_ab())
+        out["console"] = console.getvalue()
         out["images"] = sorted(i.name for i in bpy.data.images)
         """, tmp_path)
     assert out["result"] == ["FINISHED"]
     assert "side_by_side.png" in out["images"]
     data = json.loads((tmp_path / "ab" / "report.json").read_text())
     assert data["seeds"] == 2 and data["variants"][0]["label"] == "default"
+    # The light-tree-off baseline: in the report, its render loaded beside the variants'.
+    off = data["tree_off"]
+    assert off["integrator"] == {"use_light_tree": False} and off["files"][0] in out["images"]
+    assert f"| {off['label']} |" in (tmp_path / "ab" / "report.md").read_text()
+    assert out["console"].count("efficiency ratio vs light tree off") == len(data["variants"]) + 1

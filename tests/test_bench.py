@@ -14,7 +14,9 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 BENCH = REPO / "scripts" / "bench.py"
 TABLE_COLUMNS = ["scene", "variant", "spp", "relmse", "relmse_ci", "time_s", "time_ci",
-                 "efficiency", "efficiency_ci"]
+                 "efficiency", "efficiency_ci", "efficiency_ratio_vs_tree_off",
+                 "efficiency_ratio_vs_tree_off_ci"]
+TREE_OFF = "light tree off (flat distribution, Cycles without the tree)"
 RATIO_COLUMNS = ["scene", "variant", "at_default_spp", "equal_time_relmse_ratio", "et_lo",
                  "et_hi", "equal_error_time_ratio", "ee_lo", "ee_hi", "extrapolated"]
 
@@ -59,7 +61,7 @@ def test_tables_and_plots(quick):
     for scene in scenes:
         mine = [r for r in rows if r["scene"] == scene]
         variants = {r["variant"] for r in mine}
-        assert "default" in variants and len(variants) >= 2, (scene, variants)
+        assert {"default", TREE_OFF} < variants, (scene, variants)
         if scene.endswith(".blend"):
             assert "stock bpy 4.3.0" in variants
         for v in variants:
@@ -92,7 +94,8 @@ def test_tables_and_plots(quick):
     assert reported >= len(ratios), (reported, len(ratios))
 
     md = (out / "table.md").read_text()
-    assert "| scene | variant | spp | relMSE | time (s) | efficiency 1/(relMSE·s) |" in md
+    assert "| scene | variant | spp | relMSE | time (s) | efficiency 1/(relMSE·s) | " \
+           "efficiency ratio vs light tree off |" in md
     assert "| scene | variant | at default spp | equal-time relMSE ratio | " \
            "equal-error time ratio |" in md
     assert md.count("\n| ") >= len(rows) + len(ratios)
@@ -102,6 +105,31 @@ def test_tables_and_plots(quick):
     for p in pngs:
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 5000
     assert not list(out.glob("**/.tmp-*")) and not list(out.glob(".bench-*"))
+
+
+def test_tree_off_line_and_its_efficiency_ratios_come_from_its_cells(quick):
+    """Every line's efficiency ratio vs light tree off is its mean efficiency over tree off's,
+    from the cells (per seed relMSE and render time); tree off's own renders differ from the
+    default's."""
+    out, _ = quick
+    cells = json.loads((out / "results.json").read_text())["cells"]
+    _, rows = _rows(out / "table.csv")
+    ladder = json.loads((out / "results.json").read_text())["settings"]["ladder"]
+
+    def eff(scene: str, line: str, k: int) -> list[float]:
+        c = cells[scene][line]
+        return [1 / (e * t) for e, t in zip(c["relmse"][k], c["time"][k])]
+
+    for r in rows:
+        k = ladder.index(int(r["spp"]))
+        mine, off = eff(r["scene"], r["variant"], k), eff(r["scene"], TREE_OFF, k)
+        assert float(r["efficiency_ratio_vs_tree_off"]) == pytest.approx(
+            sum(mine) / sum(off), rel=1e-9), r
+        assert float(r["efficiency_ratio_vs_tree_off_ci"]) >= 0, r
+    for scene in cells:
+        assert cells[scene][TREE_OFF]["relmse"] != cells[scene]["default"]["relmse"], scene
+    # Its cells are stored under the baseline's file-name key.
+    assert sorted((out / "cells").glob("*/use_light_tree-false-*.json"))
 
 
 def test_resume_skips_finished_cells(quick, tmp_path):

@@ -1,16 +1,19 @@
 """A/B rendering of the light tree variants on one exported scene (no `bpy`).
 
 For each variant assignment (one socket set to one value, the others at their defaults; the
-all-default assignment is the baseline) and each of K seeds, render with the patched binary;
+all-default assignment, upstream's tree, is what the ratios are against) and each of K seeds, render with the patched binary;
 render one high-sample reference at the defaults (all variants are unbiased, so they share it),
 cached by a hash of the scene, binary and settings; measure relMSE and RMSE against it and the
 render time the binary prints. A toggle that cannot change the scene (variants.can_change) is
-not rendered: it is listed with the reason.
+not rendered: it is listed with the reason. The light-tree-off baseline (baselines.TREE_OFF) is
+rendered beside them, same binary, samples and seeds, and every row gets its efficiency ratio
+against it.
 
 Error model for the ratios: Monte Carlo error (relMSE) falls as 1/time, so relMSE × time is a
 variant's constant and efficiency = 1 / (relMSE × time). The equal-time error ratio (variant's
-relMSE at the baseline's time over the baseline's) and the equal-error time ratio (time the
-variant needs for the baseline's relMSE over the baseline's time) both follow from it.
+relMSE at the default's time over the default's) and the equal-error time ratio (time the
+variant needs for the default's relMSE over the default's time) both follow from it, as does
+the efficiency ratio against light tree off (the variant's efficiency over tree off's).
 """
 from __future__ import annotations
 
@@ -22,7 +25,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from . import compare, runner, variants
+from . import baselines, compare, runner, variants
 
 REFERENCE_SEED = 1_000_003   # not among the seeds 0..K-1 of the measured renders
 
@@ -37,7 +40,9 @@ class Skipped:
 @dataclass
 class VariantResult:
     label: str
-    assignment: dict[str, str]
+    assignment: dict[str, str]            # variant sockets (the patch series')
+    integrator: dict[str, object] = field(default_factory=dict)  # upstream sockets (a baseline)
+    key: str = ""                         # file-name stem; variants.label(assignment) if empty
     files: list[Path] = field(default_factory=list)
     render_times: list[float] = field(default_factory=list)
     relmse: list[float] = field(default_factory=list)
@@ -70,9 +75,15 @@ class ABJob:
 class ABResult:
     job: ABJob
     reference: Path
-    variants: list[VariantResult]
+    variants: list[VariantResult]         # the defaults first
     skipped: list[Skipped]
-    identical: list[str]                  # labels whose seed-0 image equals the baseline's
+    identical: list[str]                  # labels whose seed-0 image equals the default's
+    tree_off: VariantResult               # baselines.TREE_OFF
+
+    @property
+    def rendered(self) -> list[VariantResult]:
+        """Every row, in the report's order: the defaults, light tree off, the variants."""
+        return [self.variants[0], self.tree_off, *self.variants[1:]]
 
 
 def plan(requested: dict[str, list[str]], kinds: set[str]) -> tuple[list[dict[str, str]],
@@ -125,15 +136,18 @@ def run(job: ABJob, progress: Optional[Callable[[str], None]] = None,
                                        extra_integrator=runner.UNCLAMPED), cancel=cancel)
     reference = compare.read_rgb(ref)
     results = [VariantResult(_label(a), a) for a in assignments]
+    base_line = baselines.TREE_OFF
+    tree_off = VariantResult(base_line.label, {}, base_line.integrator, base_line.key)
     # Seeds in the outer loop: every variant sees the same machine state, and a cancelled run
     # still has all variants for the seeds it finished.
     for seed in range(job.seeds):
-        for res in results:
-            out = job.out / f"{variants.label(res.assignment)}_seed{seed}.exr"
+        for res in [results[0], tree_off, *results[1:]]:
+            out = job.out / f"{res.key or variants.label(res.assignment)}_seed{seed}.exr"
             say(f"{res.label}: seed {seed + 1}/{job.seeds}, {job.samples} spp")
             r = runner.render(runner.RenderJob(job.scene, out, job.samples, seed, res.assignment,
                                                binary=job.binary, threads=job.threads,
-                                               extra_integrator=runner.UNCLAMPED),
+                                               extra_integrator={**runner.UNCLAMPED,
+                                                                 **res.integrator}),
                               cancel=cancel)
             img = compare.read_rgb(out)
             res.files.append(out)
@@ -141,9 +155,9 @@ def run(job: ABJob, progress: Optional[Callable[[str], None]] = None,
             res.relmse.append(compare.relmse(img, reference))
             res.rmse.append(compare.rmse(img, reference))
     base = compare.read_rgb(results[0].files[0])
-    identical = [r.label for r in results[1:]
+    identical = [r.label for r in [tree_off, *results[1:]]
                  if compare.bit_identical(compare.read_rgb(r.files[0]), base)]
-    return ABResult(job, ref, results, skipped, identical)
+    return ABResult(job, ref, results, skipped, identical, tree_off)
 
 
 def _label(assignment: dict[str, str]) -> str:
@@ -156,3 +170,9 @@ def ratios(result: VariantResult, baseline: VariantResult) -> tuple[float, float
     relMSE ∝ 1/time both are the baseline's efficiency over the variant's."""
     r = baseline.efficiency / result.efficiency if result.efficiency else math.inf
     return r, r
+
+
+def efficiency_ratio(result: VariantResult, against: VariantResult) -> float:
+    """How many times as efficient `result` is as `against` (above 1: better); under
+    relMSE ∝ 1/time, the inverse of its equal-time relMSE ratio against it."""
+    return result.efficiency / against.efficiency if against.efficiency else math.inf

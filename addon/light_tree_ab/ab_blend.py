@@ -26,7 +26,8 @@ class ABOutput:
     result: ab.ABResult
     export: Any                     # export.scene.ExportResult
     files: dict[str, Path]          # report.json, report.md, side_by_side.png, in the output folder
-    seed0: list[Path]               # each variant's seed-0 EXR, in the output folder
+    seed0: list[Path]               # each row's seed-0 EXR (tree off too), in the output folder
+    summary: list[str]              # the report's table, a line per row (report.console_lines)
 
 
 def check_output_folder(out: Path) -> None:
@@ -87,17 +88,19 @@ def render(exported: Any, staging: Staging, requested: dict[str, list[str]], sam
     job = ab.ABJob(exported.path, staging.dir, exported.light_kinds, requested, samples, seeds,
                    reference_samples, binary)
     assignments, _ = ab.plan(requested, exported.light_kinds)
-    # Steps: the reference unless cached, every variant × seed, then the report.
-    total = (not ab.reference_path(job).exists()) + seeds * len(assignments) + 1
+    # Steps: the reference unless cached, every variant and light tree off × seed, the report.
+    total = (not ab.reference_path(job).exists()) + seeds * (len(assignments) + 1) + 1
     steps = iter(range(total))
     report_progress = progress or (lambda p: None)
     result = ab.run(job, lambda text: report_progress(Progress(next(steps), total, text)), cancel)
     report_progress(Progress(total - 1, total, "writing the report"))
-    files = report.write(result, source, exported.warnings)
+    data = report.as_dict(result, source, exported.warnings)
+    files = report.write(result, data)
     staging.commit()
     report_progress(Progress(total, total, "done"))
     return ABOutput(result, exported, {k: staging.final(p) for k, p in files.items()},
-                    [staging.final(v.files[0]) for v in result.variants])
+                    [staging.final(v.files[0]) for v in result.rendered],
+                    report.console_lines(data))
 
 
 def run(depsgraph: Any, out: Path, requested: dict[str, list[str]], samples: int, seeds: int,

@@ -63,6 +63,18 @@ def mean_ci(values: Sequence[float], z: float = 1.96) -> tuple[float, float]:
     return mean, z * float(np.std(values, ddof=1)) / math.sqrt(n)
 
 
+def paired_ratio_ci(num: list[float], den: list[float]) -> tuple[float, float]:
+    """Ratio of means and the half-width of its 95 % CI, by the delta method on paired seeds
+    (num[i] and den[i] from the same seed)."""
+    a, b = np.asarray(num), np.asarray(den)
+    ma, mb = a.mean(), b.mean()
+    if len(a) < 2 or mb == 0:
+        return float(ma / mb) if mb else math.nan, math.nan
+    cov = np.cov(a, b, ddof=1)
+    var = (cov[0, 0] / mb**2 - 2 * ma * cov[0, 1] / mb**3 + ma**2 * cov[1, 1] / mb**4) / len(a)
+    return float(ma / mb), float(1.96 * math.sqrt(max(var, 0.0)))
+
+
 def to_srgb8(linear: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     """Display transform for pictures: exposure, clamp, sRGB OETF, 8 bit."""
     v = np.clip(linear * (2.0 ** exposure), 0.0, 1.0)

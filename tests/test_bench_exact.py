@@ -1,0 +1,58 @@
+"""scripts/bench_exact.py on one small built-in scene: the light-tree-off line beside the two
+variants, its columns consistent with theirs, and its render what `use_light_tree=false` gives."""
+from __future__ import annotations
+
+import csv
+import math
+import subprocess
+import sys
+
+import pytest
+
+from conftest import REPO
+
+SCRIPT = REPO / "scripts" / "bench_exact.py"
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory, patched, unpatched):
+    out = tmp_path_factory.mktemp("bench_exact")
+    proc = subprocess.run([sys.executable, str(SCRIPT), "--scenes", "narrow_spread", "--modes",
+                           "direct", "--seeds", "2", "--samples", "2", "--reference-samples",
+                           "16", "--width", "32", "--height", "32", "--out", str(out / "run"),
+                           "--cache", str(out / "cache")],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return out / "run"
+
+
+def test_table_has_the_tree_off_line_and_its_ratios_agree(run):
+    with open(run / "table.csv", newline="") as f:
+        header, *rows = list(csv.reader(f))
+    assert header[14:] == ["relmse_tree_off", "ci", "efficiency_ratio_scaled_over_tree_off", "ci",
+                           "efficiency_ratio_exact_over_tree_off", "ci",
+                           "regions_worse_than_scaled_and_tree_off"]
+    (row,) = rows
+    values = {name: float(v) for name, v in zip(header, row) if name != "ci" and v[0].isdigit()}
+    for name in ("relmse_tree_off", "efficiency_ratio_scaled_over_tree_off",
+                 "efficiency_ratio_exact_over_tree_off"):
+        assert math.isfinite(values[name]) and values[name] > 0, name
+    # Ratios of mean efficiencies: exact/scaled is (exact/tree off) / (scaled/tree off).
+    assert values["efficiency_ratio_exact_over_scaled"] == pytest.approx(
+        values["efficiency_ratio_exact_over_tree_off"]
+        / values["efficiency_ratio_scaled_over_tree_off"], rel=1e-9)
+    assert values["regions_worse_than_scaled_and_tree_off"] <= values["regions_worse"]
+    md = (run / "table.md").read_text()
+    assert "| efficiency ratio scaled/light tree off | efficiency ratio exact/light tree off |" \
+        in md and "use_light_tree=false" in md
+
+
+def test_tree_off_render_is_use_light_tree_false(run, patched, tmp_path):
+    from light_tree_ab import compare, runner
+    off = compare.read_rgb(run / "narrow_spread-direct-use_light_tree-false-0.exr")
+    direct = runner.render(runner.RenderJob(
+        run / "narrow_spread.xml", tmp_path / "off.exr", 2, 1, binary=patched,
+        extra_integrator={"max_bounce": 0, **runner.UNCLAMPED, "use_light_tree": False}))
+    assert compare.bit_identical(off, compare.read_rgb(direct.output))
+    assert not compare.bit_identical(off, compare.read_rgb(run / "narrow_spread-direct-scaled-0.exr"))
+    assert (run / "narrow_spread-direct.png").stat().st_size > 5000
