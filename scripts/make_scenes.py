@@ -11,7 +11,8 @@ design note's Figure-1-like mix of all of them (`figure1`); the benchmark suite'
 (`scripts/bench.py`'s default run) add what stresses the tree: `points1000`, `mesh_dense`
 (26 496 emissive triangles, one mesh textured), `spot_array`, `narrow_spread`, `sun_env` (an
 HDR-like world with bright regions near the horizon and the zenith), `instanced` (scaled and
-instanced lights) and `interior` (sky through a portal window and lamps). Each scene function's
+instanced lights), `interior` (sky through a portal window and lamps) and `sun_lamps` (a weak
+sun, a dusk sky, street lamps and lit windows). Each scene function's
 docstring says what it stresses. Deterministic: closed-form patterns, no random numbers.
 Render settings are the A/B's: Cycles on the CPU, fixed sample counts (no adaptive sampling,
 no denoising), small resolution.
@@ -474,6 +475,48 @@ def s_sun_env() -> None:
           color=(1.0, 0.95, 0.85))
 
 
+def world_dusk(scene: bpy.types.Scene) -> None:
+    """A dusk sky as an equirectangular world (a packed float image): orange at the horizon
+    fading to a deep blue zenith, a glow around the low sun's direction, a dark ground; Manual
+    importance map."""
+    w, h = 256, 128
+    elev = ((np.arange(h) + 0.5) / h - 0.5) * np.pi         # image rows bottom-up: −π/2 … π/2
+    phi = (np.arange(w) + 0.5) / w * 2 * np.pi
+    el, ph = np.meshgrid(elev, phi, indexing="ij")
+    t = np.clip(el / (np.pi / 2), 0.0, 1.0)[..., None] ** 0.5
+    sky = (1 - t) * np.array([0.25, 0.11, 0.04]) + t * np.array([0.01, 0.015, 0.05])
+    rgb = np.where(el[..., None] > 0, sky, np.array([0.01, 0.008, 0.006]))
+    d = np.stack([np.cos(el) * np.cos(ph), np.cos(el) * np.sin(ph), np.sin(el)], -1)
+    # Image column u holds world azimuth −2πu (Blender's equirectangular mapping), so the glow
+    # drawn at 160° is around azimuth 200°, where `s_sun_lamps` puts its sun.
+    e0, p0 = math.radians(4.0), math.radians(160.0)
+    c = np.array([math.cos(e0) * math.cos(p0), math.cos(e0) * math.sin(p0), math.sin(e0)])
+    ang = np.arccos(np.clip(d @ c, -1.0, 1.0))
+    rgb = rgb + np.exp(-(ang / math.radians(12.0)) ** 2)[..., None] * np.array([0.8, 0.4, 0.12])
+    _packed_image_world(scene, "Dusk", rgb, 256)
+
+
+def s_sun_lamps() -> None:
+    """An exterior at dusk (issue 14's scene): a weak low sun, the dusk sky of `world_dusk`, and
+    the lights of a building front (the suite's back wall): two street lamps, a spot over a
+    door and four lit windows (emissive planes). Sky, sun and lamps each light part of it: the
+    tree must weigh the world and the sun against a few local lights."""
+    # −Z toward the scene from elevation 4°, azimuth 200° (from −x, in front of the wall).
+    sun_dir = (math.radians(90.0 - 4.0), 0.0, math.radians(200.0 + 90.0))
+    light("Sun.dusk", "SUN", (0, 0, 6), sun_dir, energy=0.3, angle=math.radians(1.5),
+          color=(1.0, 0.6, 0.35))
+    light("Street.left", "POINT", (-3.2, 1.5, 3.0), energy=50.0, color=(1.0, 0.7, 0.4),
+          shadow_soft_size=0.1)
+    light("Street.right", "POINT", (3.6, 0.5, 3.0), energy=50.0, color=(1.0, 0.7, 0.4),
+          shadow_soft_size=0.1)
+    spot = light("Door", "SPOT", (0.8, 2.7, 2.6), energy=80.0, spot_size=math.radians(70),
+                 spot_blend=0.6, shadow_soft_size=0.05, color=(1.0, 0.85, 0.7))
+    _aim(spot, (0.8, 1.5, 0.0))
+    for n, (x, z) in enumerate(((-3.5, 3.6), (-1.2, 3.6), (1.8, 3.6), (4.0, 1.6))):
+        plane(f"Window.{n}", (x, 2.98, z), (0.5, 0.4), (math.pi / 2, 0, 0),
+              emission(f"Window.{n}", 2800.0, 4.0))
+
+
 def s_instanced() -> None:
     """Scaled and instanced lights: a 'fixture' collection (a point light, a spot with a
     non-uniform scale, a scaled area light and a small emissive cube) instanced five times
@@ -563,6 +606,7 @@ SCENES: dict[str, tuple[Callable[[], None], Callable[[bpy.types.Scene], None]]] 
     "sun_env": (s_sun_env, world_hdr),
     "instanced": (s_instanced, world_color),
     "interior": (s_interior, world_interior_sky),
+    "sun_lamps": (s_sun_lamps, world_dusk),
 }
 
 

@@ -73,6 +73,15 @@ SOCKETS: dict[str, Socket] = {
                "Kernel option: point the cone of a cluster of point lights at the shading point "
                "during traversal (the design note's open question); off upstream.",
                kind="bool", label="Point Realign"),
+        Socket("light_tree_world", ("bounds", "irradiance"), "bounds",
+               # bounds -> irradiance: the world weighed by its irradiance at the shading point
+               # (the map's, to second order in spherical harmonics, or through the portals
+               # facing the point), not by a bound over the whole sphere.
+               {"irradiance": {"background": "irradiance", "sky_sun": "irradiance"}},
+               "How the tree weighs the world: by its bounds, a uniform world over the whole "
+               "sphere with no minimum importance (upstream), or by its irradiance at the "
+               "shading point (the importance map's at the normal, or through the portals).",
+               label="World"),
     )
 }
 
