@@ -31,7 +31,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # bench.py, for .blend scenes
 
-from light_tree_ab import builtin_scenes, compare, figures, runner, variants  # noqa: E402
+from light_tree_ab import compare, figures, runner, variants  # noqa: E402
+from scenes import builtin_scenes  # noqa: E402
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 

@@ -29,7 +29,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 
-from light_tree_ab import builtin_scenes, runner, variants  # noqa: E402
+from light_tree_ab import runner, variants  # noqa: E402
+from scenes import builtin_scenes  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
 

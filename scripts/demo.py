@@ -17,7 +17,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 
-from light_tree_ab import builtin_scenes, compare, figures, runner, variants  # noqa: E402
+from light_tree_ab import compare, figures, runner, variants  # noqa: E402
+from scenes import builtin_scenes  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
 VARIANTS = [("default (scaled, sin_theta)", {}),

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Run the stress matrix (addon/light_tree_ab/stress_scenes.py) on the unpatched control at its
+"""Run the stress matrix (scripts/scenes/stress_scenes.py) on the unpatched control at its
 defaults and print which cases upstream 4.3.2 gets wrong: a non-zero exit, NaN/Inf pixels, or
 invalid input accepted without an error. Informational (the tests check the patched build).
 
@@ -17,7 +17,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 
-from light_tree_ab import compare, runner, stress_scenes  # noqa: E402
+from light_tree_ab import compare, runner  # noqa: E402
+from scenes import stress_scenes  # noqa: E402
 
 
 def main(argv: list[str]) -> int:

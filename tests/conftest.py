@@ -9,8 +9,10 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "addon"))
+sys.path.insert(0, str(REPO / "scripts"))   # the scene fixtures (scripts/scenes/)
 
-from light_tree_ab import builtin_scenes, compare, runner  # noqa: E402
+from light_tree_ab import compare, runner  # noqa: E402
+from scenes import builtin_scenes  # noqa: E402
 
 BUILD = Path(os.environ.get("LTAB_BUILD_DIR", REPO / "build"))
 
@@ -42,7 +44,8 @@ def render(binary: Path, scene: Path, out: Path, variant: dict | None = None, sa
 
 def pytest_terminal_summary(terminalreporter):
     """Print the stress matrix's size in every run (CI's log shows it)."""
-    from light_tree_ab import stress_scenes, variants
+    from light_tree_ab import variants
+    from scenes import stress_scenes
     settings = 1 + sum(len(s.values) - 1 for s in variants.SOCKETS.values())
     terminalreporter.write_line(
         f"stress matrix: {len(stress_scenes.VALID)} valid + {len(stress_scenes.INVALID)} "

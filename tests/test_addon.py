@@ -220,3 +220,46 @@ def test_render_ab_from_a_script_writes_the_report(tmp_path, patched):
     assert off["integrator"] == {"use_light_tree": False} and off["files"][0] in out["images"]
     assert f"| {off['label']} |" in (tmp_path / "ab" / "report.md").read_text()
     assert out["console"].count("efficiency ratio vs light tree off") == len(data["variants"]) + 1
+
+
+# The package's modules, by when the add-on loads them: registering (the panel, the engine, the
+# operators and what they import), and on demand: F12 exports the scene (export/), Render A/B
+# also renders, compares and reports. Every file of the package is one of them (no fixtures).
+AT_REGISTER = {"", "background_job", "engine", "enum_numbers", "export", "export.xml_writer",
+               "locate", "operators", "optional_imports", "preferences", "properties", "runner",
+               "ui", "variants"}
+ON_DEMAND = {"ab", "ab_blend", "baselines", "compare", "figures", "report", "export.camera",
+             "export.cycles_nodes", "export.geometry", "export.lights", "export.scene",
+             "export.settings", "export.shaders"}
+
+
+def test_the_package_holds_only_modules_the_addon_loads(tmp_path, patched):
+    files = {".".join(p.relative_to(ADDON).with_suffix("").parts).removesuffix("__init__")
+             .rstrip(".") for p in ADDON.rglob("*.py")}
+    assert files == AT_REGISTER | ON_DEMAND and not AT_REGISTER & ON_DEMAND, \
+        (sorted(files - AT_REGISTER - ON_DEMAND), sorted((AT_REGISTER | ON_DEMAND) - files))
+    out = _bpy(f"""
+        sys.path.insert(0, {str(REPO / "addon")!r})
+        import bpy, addon_utils
+        def loaded():
+            return sorted(m.removeprefix("light_tree_ab").lstrip(".") for m in sys.modules
+                          if m == "light_tree_ab" or m.startswith("light_tree_ab."))
+        bpy.ops.wm.open_mainfile(filepath={str(REPO / "blend_files" / "point.blend")!r})
+        addon_utils.enable("light_tree_ab", default_set=True)
+        out["register"] = loaded()
+        sc = bpy.context.scene
+        sc.render.engine = "LIGHT_TREE_AB"
+        sc.render.resolution_percentage = 10
+        sc.cycles.samples = 1
+        sc.light_tree_ab.binary = {str(patched)!r}
+        sc.render.filepath = {str(tmp_path / "f12.png")!r}
+        out["f12"] = list(bpy.ops.render.render(write_still=True))
+        ab = sc.light_tree_ab
+        ab.ab_samples, ab.ab_seeds, ab.ab_reference_samples = 1, 1, 2
+        ab.ab_output = {str(tmp_path / "ab") + "/"!r}
+        out["ab"] = list(bpy.ops.light_tree_ab.render_ab())
+        out["used"] = loaded()
+        """, tmp_path)
+    assert out["f12"] == ["FINISHED"] and out["ab"] == ["FINISHED"]
+    assert set(out["register"]) == AT_REGISTER
+    assert set(out["used"]) == AT_REGISTER | ON_DEMAND

@@ -8,7 +8,8 @@ import subprocess
 import pytest
 
 from conftest import render
-from light_tree_ab import builtin_scenes, compare, runner, variants
+from light_tree_ab import compare, runner, variants
+from scenes import builtin_scenes
 
 SCENES = sorted(builtin_scenes.SCENES)
 

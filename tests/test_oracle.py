@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from conftest import BUILD
-from light_tree_ab import builtin_scenes, compare, runner
+from light_tree_ab import compare, runner
+from scenes import builtin_scenes
 from light_tree_ab.export.xml_writer import CyclesXML, light_tfm
 
 ORACLE = {"light_selection_oracle": True}

@@ -8,7 +8,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from light_tree_ab import compare, runner, stress_scenes, variants
+from light_tree_ab import compare, runner, variants
+from scenes import stress_scenes
 
 # Every value of every socket, one at a time against the defaults.
 VARIANT_SETTINGS = [{}] + [{name: value} for name, sock in variants.SOCKETS.items()

@@ -11,7 +11,7 @@ from typing import Callable
 
 import numpy as np
 
-from .export.xml_writer import CyclesXML, camera_look_at, light_tfm, matmul, scale, translate
+from light_tree_ab.export.xml_writer import CyclesXML, camera_look_at, light_tfm, matmul, scale, translate
 
 WIDTH, HEIGHT = 32, 24
 Case = Callable[[CyclesXML, Path], None]

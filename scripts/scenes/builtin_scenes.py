@@ -11,7 +11,7 @@ import math
 from pathlib import Path
 from typing import Callable
 
-from .export.xml_writer import CyclesXML, camera_look_at, light_tfm, translate, matmul, scale
+from light_tree_ab.export.xml_writer import CyclesXML, camera_look_at, light_tfm, translate, matmul, scale
 
 # The light kinds each scene contains (matches `variants.Socket.affects`).
 SceneBuilder = Callable[[CyclesXML], None]
