@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
-sys.path.insert(0, str(Path(__file__).resolve().parent))  # bench.py, for .blend scenes
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # benchmark/, scenes/
 
 from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from scenes import builtin_scenes  # noqa: E402
@@ -114,11 +114,11 @@ def main(argv: list[str]) -> int:
     for token in scenes:
         if token.endswith(".blend"):
             # Exported through the add-on's exporter, as the benchmark suite does.
-            import bench
+            from benchmark import BenchError, suite
             scene = Path(token).name
             try:
-                xml = bench.prepare_scene(token, out / "scenes", args.width, args.height).xml
-            except bench.BenchError as e:
+                xml = suite.prepare_scene(token, out / "scenes", args.width, args.height).xml
+            except BenchError as e:
                 raise runner.RenderError(str(e)) from None
         else:
             scene = token
