@@ -229,8 +229,10 @@ AT_REGISTER = {"", "background_job", "engine", "enum_numbers", "export", "export
                "locate", "operators", "optional_imports", "preferences", "properties", "runner",
                "ui", "variants"}
 ON_DEMAND = {"ab", "ab_blend", "baselines", "compare", "figures", "report", "export.camera",
-             "export.cycles_nodes", "export.geometry", "export.lights", "export.scene",
-             "export.settings", "export.shaders"}
+             "export.context", "export.cycles_nodes", "export.geometry", "export.images",
+             "export.light_objects", "export.lights", "export.materials", "export.mesh_objects",
+             "export.node_settings", "export.node_types", "export.scene", "export.settings",
+             "export.shaders", "export.sockets", "export.world"}
 
 
 def test_the_package_holds_only_modules_the_addon_loads(tmp_path, patched):

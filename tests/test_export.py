@@ -20,7 +20,8 @@ from conftest import BUILD, REPO
 
 from light_tree_ab import runner
 from light_tree_ab.export import cycles_nodes
-from light_tree_ab.export.scene import export_depsgraph, guided_sky_sun
+from light_tree_ab.export.scene import export_depsgraph
+from light_tree_ab.export.world import guided_sky_sun
 from light_tree_ab.export.shaders import Graph
 
 SRC = BUILD / "src" / "unpatched" / "intern" / "cycles"

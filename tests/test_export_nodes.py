@@ -6,7 +6,7 @@ import sys
 
 from conftest import REPO, BUILD
 
-from light_tree_ab.export import cycles_nodes, shaders
+from light_tree_ab.export import cycles_nodes, node_types, sockets
 
 
 def _generator():
@@ -35,10 +35,10 @@ def test_table_knows_the_node_sockets_the_xml_needs():
 
 
 def test_every_mapped_blender_node_has_a_cycles_type():
-    for bl_idname, kind in shaders._TYPES.items():
+    for bl_idname, kind in node_types.TYPES.items():
         if isinstance(kind, str):
             assert kind in cycles_nodes.NODES, bl_idname
-    for xml_type, params in shaders._PARAMS.items():
+    for xml_type, params in node_types.PARAMS.items():
         assert xml_type in cycles_nodes.NODES
         for param in params:
-            assert shaders._param_spec(cycles_nodes.NODES[xml_type], param), (xml_type, param)
+            assert sockets.param_spec(cycles_nodes.NODES[xml_type], param), (xml_type, param)
