@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Headless A/B of the light tree variants on a .blend: export, render each variant × seed with
-the patched Cycles, compare with a cached reference, write EXRs, report.json, report.md and a
-side-by-side PNG.
+the patched Cycles, and light tree off (`use_light_tree=false`, the flat distribution of Cycles
+without the tree) with the same samples and seeds, compare with a cached reference, write EXRs,
+report.json, report.md and a side-by-side PNG, and print the report's table.
 
     python scripts/ab_render.py SCENE.blend [--variants light_tree_energy=unscaled,scaled]
         [--samples 16] [--seeds 4] [--reference-samples 512] [--out DIR] [--binary PATH]
@@ -37,15 +38,20 @@ def _arguments() -> list[str]:
 
 
 def parse(argv: list[str]) -> argparse.Namespace:
-    ap = argparse.ArgumentParser(prog="ab_render.py", description=__doc__.splitlines()[1])
+    ap = argparse.ArgumentParser(prog="ab_render.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("blend", nargs="?" if bpy.app.binary_path else None, type=Path,
                     help="the .blend to render (inside Blender: the open file by default)")
     ap.add_argument("--variants", action="append", default=[],
                     help="socket=value[,value…]; repeat or separate by spaces "
                          f"(sockets: {', '.join(variants.SOCKETS)})")
-    ap.add_argument("--samples", type=int, default=16)
-    ap.add_argument("--seeds", type=int, default=4)
-    ap.add_argument("--reference-samples", type=int, default=512)
+    ap.add_argument("--samples", type=int, default=16,
+                    help="samples per pixel of every measured render (default 16)")
+    ap.add_argument("--seeds", type=int, default=4,
+                    help="independent seeds per variant (default 4)")
+    ap.add_argument("--reference-samples", type=int, default=512,
+                    help="samples of the reference, rendered once at the defaults and cached "
+                         "(default 512)")
     ap.add_argument("--out", type=Path, default=None,
                     help="output folder (default: results/ab/<blend name>)")
     ap.add_argument("--percentage", type=int, default=None,

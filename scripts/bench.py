@@ -52,7 +52,7 @@ QUICK = {"scenes": "narrow_spread,sun_sky,blend_files/point.blend", "samples": "
 
 
 def parse(argv: list[str]) -> argparse.Namespace:
-    ap = parser("bench.py", __doc__.split("\n\n")[0].strip())
+    ap = parser("bench.py", __doc__)
     ap.add_argument("--quick", action="store_true",
                     help="3 small scenes, 2 ladder steps, 2 seeds, 48×36 (a minute or two)")
     ap.add_argument("--scenes", default=None,

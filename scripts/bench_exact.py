@@ -18,7 +18,6 @@ worse than both the base and tree off.
 """
 from __future__ import annotations
 
-import argparse
 import csv
 import hashlib
 import math
@@ -33,6 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # benchmark/, scenes/
 
 from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from scenes import builtin_scenes  # noqa: E402
+from benchmark import BenchError, parser  # noqa: E402
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
@@ -57,7 +57,7 @@ def regions_worse(cand: list[np.ndarray], base: list[np.ndarray]) -> np.ndarray:
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = parser("bench_exact.py", __doc__)   # bad input: a BenchError, one line
     ap.add_argument("--scenes", default=",".join(sorted(builtin_scenes.SCENES)))
     ap.add_argument("--modes", default="direct,full")
     ap.add_argument("--seeds", type=int, default=8)
@@ -78,19 +78,20 @@ def main(argv: list[str]) -> int:
             raise ValueError(f"--values takes two values, got {args.values!r}")
         variants.check(args.socket, VARIANTS)
     except ValueError as e:
-        ap.error(str(e))
+        raise BenchError(str(e)) from None
     base_v, cand_v = VARIANTS
     scenes = args.scenes.split(",")
     for s in scenes:
         if not (s in builtin_scenes.SCENES or (s.endswith(".blend") and Path(s).is_file())):
-            ap.error(f"unknown scene '{s}'; allowed: {', '.join(sorted(builtin_scenes.SCENES))} "
-                     f"or an existing .blend file")
+            raise BenchError(f"unknown scene '{s}'; allowed: "
+                             f"{', '.join(sorted(builtin_scenes.SCENES))} or an existing .blend "
+                             f"file")
     modes = args.modes.split(",")
     for m in modes:
         if m not in MODES:
-            ap.error(f"unknown mode '{m}'; allowed: {', '.join(MODES)}")
+            raise BenchError(f"unknown mode '{m}'; allowed: {', '.join(MODES)}")
     if args.seeds < 2:
-        ap.error("--seeds must be at least 2 (confidence intervals)")
+        raise BenchError("--seeds must be at least 2 (confidence intervals)")
     binary = runner.check_binary(runner.default_binary())
     # References: the unpatched control at its only setting, which the patched default
     # reproduces bit for bit (tested); so they stay valid while the series changes.
@@ -114,7 +115,7 @@ def main(argv: list[str]) -> int:
     for token in scenes:
         if token.endswith(".blend"):
             # Exported through the add-on's exporter, as the benchmark suite does.
-            from benchmark import BenchError, suite
+            from benchmark import suite
             scene = Path(token).name
             try:
                 xml = suite.prepare_scene(token, out / "scenes", args.width, args.height).xml
@@ -202,6 +203,6 @@ def main(argv: list[str]) -> int:
 if __name__ == "__main__":
     try:
         sys.exit(main(sys.argv[1:]))
-    except (runner.RenderError, OSError) as e:
+    except (BenchError, runner.RenderError, OSError) as e:
         print(f"bench_exact: error: {e}", file=sys.stderr)
         sys.exit(1)

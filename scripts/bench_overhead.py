@@ -74,7 +74,8 @@ def geometric_mean_ci(ratios: list[float]) -> tuple[float, float, float]:
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="bench_overhead.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--pairs", type=int, default=9)
     ap.add_argument("--lo", type=int, default=4)
     ap.add_argument("--hi", type=int, default=36)

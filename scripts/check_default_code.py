@@ -93,7 +93,8 @@ def _default_counterpart(name: str, patched: dict[str, Symbol]) -> str | None:
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="check_default_code.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", type=Path, default=Path(__file__).resolve().parents[1] / "build")
     args = ap.parse_args(argv)
     objects = {kind: args.build / kind / KERNEL_OBJECT for kind in ("unpatched", "patched")}

@@ -27,7 +27,8 @@ VARIANTS = [("default (scaled, sin_theta)", {}),
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="demo.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scene", default="figure1", choices=sorted(builtin_scenes.SCENES))
     ap.add_argument("--samples", type=int, default=16)
     ap.add_argument("--reference-samples", type=int, default=256)

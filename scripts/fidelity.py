@@ -71,7 +71,8 @@ def compare_scene(blend: Path, out: Path, samples: int, seeds: int, percentage: 
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="fidelity.py", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="fidelity.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("blends", nargs="+", type=Path)
     ap.add_argument("--samples", type=int, default=16)
     ap.add_argument("--seeds", type=int, default=6)

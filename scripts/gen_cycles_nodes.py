@@ -94,7 +94,12 @@ def generate(src: Path) -> dict:
 
 
 def main(argv: list[str]) -> int:
-    src = Path(argv[0]) if argv else REPO / "build" / "src" / "unpatched"
+    import argparse
+    ap = argparse.ArgumentParser(prog="gen_cycles_nodes.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("source", nargs="?", type=Path, default=REPO / "build" / "src" / "unpatched",
+                    help="the base source tree (default: build/src/unpatched)")
+    src = ap.parse_args(argv).source
     if not (src / "intern/cycles/scene/shader_nodes.cpp").is_file():
         print(f"gen_cycles_nodes: no Cycles source at {src} (run `make build` first)",
               file=sys.stderr)

@@ -22,7 +22,8 @@ from scenes import stress_scenes  # noqa: E402
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="stress_upstream.py", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--binary", type=Path, default=runner.default_binary("unpatched"))
     args = ap.parse_args(argv)
     binary = runner.check_binary(args.binary)

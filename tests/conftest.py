@@ -50,3 +50,24 @@ def pytest_terminal_summary(terminalreporter):
     terminalreporter.write_line(
         f"stress matrix: {len(stress_scenes.VALID)} valid + {len(stress_scenes.INVALID)} "
         f"invalid cases, each valid one under {settings} variant settings")
+
+
+# The bpy module, once this process has imported it and made Blender data, prints its leak check
+# at interpreter exit ("Error: Not freed memory blocks: N, total unfreed memory …"): after
+# pytest's summary, and reading like a failure though it is Blender's own bookkeeping of blocks
+# its module never frees. So a run with bpy in it ends right after pytest is done, with
+# pytest's status, skipping the interpreter's exit handlers (bpy's among them).
+def pytest_sessionfinish(session, exitstatus):
+    session.config._ltab_exitstatus = int(exitstatus)
+
+
+def _exit_before_bpy_reports(config) -> None:
+    if "bpy" in sys.modules and hasattr(config, "_ltab_exitstatus"):
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(config._ltab_exitstatus)
+
+
+def pytest_configure(config):
+    # Cleanups run last to first: registered first, this one runs after every other.
+    config.add_cleanup(lambda: _exit_before_bpy_reports(config))

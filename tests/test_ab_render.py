@@ -160,7 +160,7 @@ def test_bad_input_is_one_line_and_keeps_earlier_results(figure1, tmp_path, patc
 
 
 def test_files_get_the_users_umask(figure1):
-    """Like any file the user saves (atomic writes start from mkstemp's 0600)."""
+    """Like any file the user saves."""
     umask = os.umask(0)
     os.umask(umask)
     modes = {p.name: stat.S_IMODE(p.stat().st_mode) for p in figure1.iterdir() if p.is_file()}

@@ -202,3 +202,23 @@ def test_staging_commits_whole_runs_with_the_umask_and_discards_cancelled_ones(t
     assert (out / "report.md").read_text() == "new run"
     assert (out / "reference-abc.exr").read_bytes() == b"cached"
     assert not list(out.glob(STAGING_PREFIX + "*"))
+
+
+@pytest.mark.parametrize("umask", [0o022, 0o027, 0o077])
+def test_atomic_writes_get_the_users_umask_and_replace_whole(tmp_path, umask):
+    """Like any file the user saves (0o666 less the umask), not mkstemp's 0o600; an existing
+    file is replaced whole and no temporary is left."""
+    from light_tree_ab.export.xml_writer import write_bytes_atomic, write_text_atomic
+    (tmp_path / "report.md").write_text("earlier")
+    old_umask = os.umask(umask)
+    try:
+        write_text_atomic(tmp_path / "report.md", "new")
+        write_bytes_atomic(tmp_path / "picture.png", b"\x89PNG")
+    finally:
+        os.umask(old_umask)
+    for name in ("report.md", "picture.png"):
+        assert stat.S_IMODE((tmp_path / name).stat().st_mode) == 0o666 & ~umask, name
+    assert (tmp_path / "report.md").read_text() == "new"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["picture.png", "report.md"]
+    with pytest.raises(FileNotFoundError):
+        write_text_atomic(tmp_path / "no-such-folder" / "x.md", "text")

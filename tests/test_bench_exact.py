@@ -56,3 +56,20 @@ def test_tree_off_render_is_use_light_tree_false(run, patched, tmp_path):
     assert compare.bit_identical(off, compare.read_rgb(direct.output))
     assert not compare.bit_identical(off, compare.read_rgb(run / "narrow_spread-direct-scaled-0.exr"))
     assert (run / "narrow_spread-direct.png").stat().st_size > 5000
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--modes", "indirect"], ["unknown mode 'indirect'", "direct, full"]),
+    (["--scenes", "nope"], ["unknown scene 'nope'", "figure1"]),
+    (["--values", "scaled"], ["--values takes two values"]),
+    (["--socket", "nope"], ["--socket", "light_tree_energy"]),
+])
+def test_bad_input_is_one_line(args, words, tmp_path):
+    proc = subprocess.run([sys.executable, str(SCRIPT), "--out", str(tmp_path / "o"), *args],
+                          capture_output=True, text=True, timeout=60)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 1 and len(lines) == 1, proc.stderr
+    assert lines[0].startswith("bench_exact: error: ")
+    for w in words:
+        assert w in lines[0], (w, lines[0])
+    assert not (tmp_path / "o").exists()

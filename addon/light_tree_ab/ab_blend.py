@@ -43,7 +43,7 @@ def check_output_folder(out: Path) -> None:
 class Staging:
     """A hidden folder in `out` that becomes the run's files on `commit()`. Cached references
     are hard-linked in, so that the run finds them; files it makes get the user's umask on
-    commit (atomic writes start from mkstemp's 0600)."""
+    commit, whatever made them (a tool may create its files 0600)."""
 
     def __init__(self, out: Path) -> None:
         check_output_folder(out)

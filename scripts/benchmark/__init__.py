@@ -22,4 +22,5 @@ def parser(prog: str, description: str | None = None):
         def error(self, message: str):
             raise BenchError(message)
 
-    return Parser(prog=prog, description=description)
+    return Parser(prog=prog, description=description,
+                  formatter_class=argparse.RawDescriptionHelpFormatter)

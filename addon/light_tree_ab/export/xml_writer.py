@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
+import secrets
 import xml.etree.ElementTree as ET
 from typing import Iterable, Sequence
 
@@ -191,10 +191,18 @@ def write_text_atomic(path: str | os.PathLike, text: str) -> None:
 
 
 def write_bytes_atomic(path: str | os.PathLike, data: bytes) -> None:
-    """The same for bytes (pictures)."""
+    """The same for bytes (pictures). The file gets the mode any file the user saves gets
+    (0o666 less the umask; mkstemp would make it 0o600): the kernel applies the umask to the
+    mode given to open(), which reads it without changing it for the other threads."""
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=folder)
+    while True:
+        tmp = os.path.join(folder, f".tmp-{secrets.token_hex(8)}")
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+            break
+        except FileExistsError:
+            continue
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
