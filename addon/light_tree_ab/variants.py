@@ -32,7 +32,7 @@ class Socket:
 # "point_cluster": two or more point lights, which the tree may group into a cluster of point
 # lights only (a single one never is; two far apart may not be, so this is a "can");
 # "sky_sun": a world whose one Nishita sun disc Cycles samples on its own (`exact` counts it by
-# its irradiance, see export.scene.guided_sky_sun); "mesh_textured": a mesh light whose emission
+# its irradiance, see export.world.guided_sky_sun); "mesh_textured": a mesh light whose emission
 # is not a constant (`exact` weighs each triangle by its mean emission, on CPU devices).
 ALL_KINDS = ("point", "spot", "area", "area_spread", "sun", "mesh", "background",
              "unnormalized", "point_cluster", "sky_sun", "mesh_textured")
