@@ -19,8 +19,6 @@ worse than both the base and tree off.
 from __future__ import annotations
 
 import csv
-import hashlib
-import math
 import sys
 from datetime import datetime, timezone
 from pathlib import Path
@@ -33,28 +31,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # benchmark/, scenes/
 from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from scenes import builtin_scenes  # noqa: E402
 from benchmark import BenchError, parser  # noqa: E402
+from benchmark.paired import (Line, check_modes, check_scenes, reference,  # noqa: E402
+                              regions_worse, run_lines, scene_xml)
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
-
-# Integrator overrides per mode, clamping off in both (runner.UNCLAMPED).
-MODES = {"direct": {"max_bounce": 0, **runner.UNCLAMPED}, "full": dict(runner.UNCLAMPED)}
-REGION = 32
-
-
-def region_errors(img: np.ndarray, ref: np.ndarray) -> np.ndarray:
-    """Per-region relMSE on a grid of REGION×REGION blocks (partial blocks dropped)."""
-    err = compare.relative_error_map(img, ref)
-    h, w = (err.shape[0] // REGION) * REGION, (err.shape[1] // REGION) * REGION
-    return err[:h, :w].reshape(h // REGION, REGION, w // REGION, REGION).mean(axis=(1, 3))
-
-
-def regions_worse(cand: list[np.ndarray], base: list[np.ndarray]) -> np.ndarray:
-    """The regions (per-seed region_errors() of two lines, same seeds) where the candidate's
-    mean exceeds the base's by more than the 95 % CI of the paired per-seed difference."""
-    diff = np.stack(cand) - np.stack(base)
-    half = 1.96 * diff.std(axis=0, ddof=1) / math.sqrt(len(cand))
-    return diff.mean(axis=0) > half
-
 
 def main(argv: list[str]) -> int:
     ap = parser("bench_exact.py", __doc__)   # bad input: a BenchError, one line
@@ -81,15 +61,9 @@ def main(argv: list[str]) -> int:
         raise BenchError(str(e)) from None
     base_v, cand_v = VARIANTS
     scenes = args.scenes.split(",")
-    for s in scenes:
-        if not (s in builtin_scenes.SCENES or (s.endswith(".blend") and Path(s).is_file())):
-            raise BenchError(f"unknown scene '{s}'; allowed: "
-                             f"{', '.join(sorted(builtin_scenes.SCENES))} or an existing .blend "
-                             f"file")
+    check_scenes(scenes)
     modes = args.modes.split(",")
-    for m in modes:
-        if m not in MODES:
-            raise BenchError(f"unknown mode '{m}'; allowed: {', '.join(MODES)}")
+    check_modes(modes)
     if args.seeds < 2:
         raise BenchError("--seeds must be at least 2 (confidence intervals)")
     binary = runner.check_binary(runner.default_binary())
@@ -111,52 +85,23 @@ def main(argv: list[str]) -> int:
              f"32×32 regions worse than {b} and {off} |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     # What each line renders: the variant sockets and the upstream ones on top of the mode's.
-    settings = {**{v: ({args.socket: v}, {}) for v in VARIANTS}, off: ({}, TREE_OFF.integrator)}
+    settings = {**{v: Line({args.socket: v}, {}, binary) for v in VARIANTS},
+                off: Line({}, TREE_OFF.integrator, binary)}
     for token in scenes:
-        if token.endswith(".blend"):
-            # Exported through the add-on's exporter, as the benchmark suite does.
-            from benchmark import suite
-            scene = Path(token).name
-            try:
-                xml = suite.prepare_scene(token, out / "scenes", args.width, args.height).xml
-            except BenchError as e:
-                raise runner.RenderError(str(e)) from None
-        else:
-            scene = token
-            xml = builtin_scenes.write_scene(scene, out / f"{scene}.xml", args.width, args.height)
+        scene, xml = scene_xml(token, out, args.width, args.height)
         for mode in modes:
-            extra = MODES[mode]
-            key = hashlib.sha256(xml.read_bytes() + ref_binary.read_bytes() + repr(
-                (extra, args.reference_samples)).encode()).hexdigest()[:16]
-            ref_path = cache / f"{scene}-{mode}-{key}.exr"
-            if not ref_path.exists():
-                print(f"{scene}/{mode}: reference {args.reference_samples} spp", flush=True)
-                runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
-                                               binary=ref_binary, extra_integrator=extra))
-            ref = compare.read_rgb(ref_path)
-            err = {v: [] for v in settings}
-            tim = {v: [] for v in settings}
-            reg = {v: [] for v in settings}
-            first = {}
-            for seed in range(args.seeds):
-                order = list(settings) if seed % 2 == 0 else list(settings)[::-1]
-                for v in order:
-                    name = TREE_OFF.key if v == off else v
-                    exr = out / f"{scene}-{mode}-{name}-{seed}.exr"
-                    sockets, integrator = settings[v]
-                    res = runner.render(runner.RenderJob(
-                        xml, exr, args.samples, seed + 1, sockets,
-                        binary=binary, extra_integrator={**extra, **integrator}))
-                    img = compare.read_rgb(exr)
-                    err[v].append(compare.relmse(img, ref))
-                    tim[v].append(res.render_time)
-                    reg[v].append(region_errors(img, ref))
-                    first.setdefault(v, img)
-                    if seed:
-                        exr.unlink()
+            ref = reference(xml, scene, mode, args.reference_samples, cache, ref_binary)
+            # File names: the tree-off line under its key, as the A/B tools name it.
+            named = {(TREE_OFF.key if v == off else v): line for v, line in settings.items()}
+            runs = run_lines(xml, scene, mode, named, ref, args.seeds, args.samples, out)
+            runs = {(off if k == TREE_OFF.key else k): r for k, r in runs.items()}
+            err = {v: r.errors for v, r in runs.items()}
+            tim = {v: r.times for v, r in runs.items()}
+            reg = {v: r.regions for v, r in runs.items()}
+            first = {v: r.first for v, r in runs.items()}
             rel_ratio, rel_ci = compare.paired_ratio_ci(err[base_v], err[cand_v])
             time_ratio, time_ci = compare.paired_ratio_ci(tim[cand_v], tim[base_v])
-            eff = {v: [1 / (e * t) for e, t in zip(err[v], tim[v])] for v in settings}
+            eff = {v: r.efficiencies() for v, r in runs.items()}
             eff_ratio, eff_ci = compare.paired_ratio_ci(eff[cand_v], eff[base_v])
             base_off, base_off_ci = compare.paired_ratio_ci(eff[base_v], eff[off])
             cand_off, cand_off_ci = compare.paired_ratio_ci(eff[cand_v], eff[off])
