@@ -16,13 +16,13 @@ from light_tree_ab import compare
 SEEDS = range(20)
 
 
-def test_the_matrix_covers_every_kind():
+def test_the_matrix_covers_every_kind(tmp_path):
+    # tmp_path, not results/: a fresh clone has no results/ folder.
     kinds, worlds = set(), set()
     for seed in SEEDS:
-        info = random_light_scenes.write(seed, REPO / "results" / ".matrix-probe.xml")
+        info = random_light_scenes.write(seed, tmp_path / "matrix-probe.xml")
         kinds.update(info["kinds"])
         worlds.add(info["world"])
-    (REPO / "results" / ".matrix-probe.xml").unlink()
     assert kinds == set(random_light_scenes.LIGHT_KINDS)
     assert worlds == set(random_light_scenes.WORLDS)
     assert len(SEEDS) * random_light_scenes.LIGHTS_PER_SCENE >= 200
