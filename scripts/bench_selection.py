@@ -15,6 +15,8 @@ last ratio is at least 0.95; the 32×32 regions where the setting is worse than 
 and tree off beyond their intervals; and each line's oracle fraction, relMSE(oracle) / relMSE
 at equal samples: how close its one-sample choice comes to the oracle's (the oracle's own cost,
 many light samples per point, is left out: it is a bound, not a method).
+Files: table.md and table.csv (every column), summary.md (the pass column, regions and oracle
+fractions: narrow enough for a README), and a side-by-side PNG per scene and mode.
 
     python scripts/bench_selection.py [--seeds 8] [--samples 16] [--scenes blend_files/a.blend,...]
     python scripts/bench_selection.py --setting "light_tree_world=irradiance" \\
@@ -115,6 +117,12 @@ def main(argv: list[str]) -> int:
                     "setting/better", f"≥ {PASS_RATIO}", "32×32 regions worse than both",
                     "oracle fraction tree", "off", "setting"]
     md = ["| " + " | ".join(header_cells) + " |", "|" + "---|" * len(header_cells)]
+    # The same rows, narrow enough for the README: the pass criterion and the oracle fractions.
+    many = len(names) > 1
+    short_cells = ["scene", "mode", *(["setting"] if many else []), "efficiency setting/better",
+                   f"≥ {PASS_RATIO}", "32×32 regions worse than both", "oracle fraction tree",
+                   "off", "setting"]
+    short = ["| " + " | ".join(short_cells) + " |", "|" + "---|" * len(short_cells)]
     rows = []
     passes = []
     for token in scenes:
@@ -147,6 +155,7 @@ def main(argv: list[str]) -> int:
                 cells += [fmt(*fractions[k]) if fractions[k] else "n/a" for k in
                           ("tree", "off", name)]
                 md.append("| " + " | ".join(cells) + " |")
+                short.append("| " + " | ".join([*cells[:3 if many else 2], *cells[9:]]) + " |")
                 print(md[-1], flush=True)
                 rows.append([scene, mode, name, *rel["tree"], *rel["off"], *rel[name],
                              *(o or (float("nan"),) * 2), *vs_tree, *vs_off, better,
@@ -165,6 +174,9 @@ def main(argv: list[str]) -> int:
               f"equal samples. {summary}.\n\n")
     table = header + "\n".join(md) + "\n"
     write_text_atomic(out / "table.md", table)
+    used = "; ".join(" ".join(f"{k}={v}" for k, v in s.items()) for s in settings)
+    write_text_atomic(out / "summary.md", f"Setting: `{used}`. {summary}.\n\n"
+                      + "\n".join(short) + "\n")
     with open(out / "table.csv.tmp", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["scene", "mode", "setting", "relmse_tree", "ci", "relmse_off", "ci",
