@@ -51,7 +51,7 @@ if [ ! -f "$tar_path" ] || ! verify "$tar_path"; then
   echo "get_source: apt-get update (private lists in $apt_dir)"
   apt-get "${apt_opts[@]}" -q update >&2 || die "apt-get update with the private trixie deb-src list failed"
   echo "get_source: apt-get source --download-only $package=$version"
-  # Exit status ignored on purpose: the .dsc 404s but the tarballs arrive (see DESIGN.md).
+  # Exit status ignored on purpose: the .dsc 404s but the tarballs arrive (see docs/build.md).
   (cd "$apt_dir/dl" && apt-get "${apt_opts[@]}" -q source --download-only "$package=$version" >&2) || true
   [ -f "$apt_dir/dl/$tarball" ] || die "apt did not download $tarball"
   mv "$apt_dir/dl/$tarball" "$tar_path.part"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Install the Debian packages the standalone Cycles build, the bundle and the Python side need.
 # The same names serve bookworm (12) and trixie (13); on trixie, Blender's CMake also needs
-# CMAKE_ARGS=-DPYTHON_VERSION=3.13 (README, "Build"). Idempotent: dpkg-query first, apt-get
+# CMAKE_ARGS=-DPYTHON_VERSION=3.13 (docs/build.md). Idempotent: dpkg-query first, apt-get
 # only for what is missing. Needs root (as CI is).
 set -euo pipefail
 pkgs=(make cmake ninja-build ccache g++ pkg-config xz-utils patch patchelf libfreetype-dev

@@ -54,8 +54,8 @@ class RenderJob:
 # Integrator overrides for every render whose error is measured (references and variants):
 # Cycles clamps indirect samples at 10 by default (Blender's default too), and a clamp is a bias
 # that depends on the estimator — a variant that samples a bright light more often gets clamped
-# less, so against a clamped reference of another variant it looks worse (README, "The sample
-# clamp decided the earlier full-path regression").
+# less, so against a clamped reference of another variant it looks worse (docs/bench-exact.md,
+# "The sample clamp").
 UNCLAMPED = {"sample_clamp_direct": 0.0, "sample_clamp_indirect": 0.0}
 
 
