@@ -5,9 +5,11 @@ Blender's sync (`intern/cycles/blender/shader.cpp`) matches a Blender socket to 
 the Cycles socket's UI name (`ShaderNode::input()` compares `socket_type.ui_name`), but Cycles XML
 connects and sets sockets by their identifier (`socket_type.name`). This script reads every
 `NODE_DEFINE` in `scene/shader_nodes.cpp` and writes, per XML node type, the UI name → identifier
-map of its inputs and outputs, its parameters (non-linkable sockets) with their enum values, and
+map of its inputs and outputs, its parameters (non-linkable sockets) with their enum values,
 whether the node is spatially varying (`has_spatial_varying()` in `scene/shader_nodes.h`, which
-decides whether Cycles keeps a world's importance map).
+decides whether Cycles keeps a world's importance map), and the inputs Cycles links to default
+coordinates when nothing is linked (a `SocketType::LINK_*` flag: `ShaderGraph::default_inputs()`
+connects them to a Texture Coordinate or Geometry node, both spatially varying).
 
     python scripts/gen_cycles_nodes.py [BASE_SOURCE_TREE]   (default: build/src/unpatched)
 
@@ -30,6 +32,8 @@ _ENUM_DECL = re.compile(r"static NodeEnum (\w+);")
 _ENUM_INSERT = re.compile(r'(\w+)\.insert\("([^"]+)"')
 _MACRO = re.compile(r"#define TEXTURE_MAPPING_DEFINE\(TextureNode\)(.*?)\n\n(?!  )", re.S)
 _CLASS = re.compile(r"^class (\w+) : public (\w+)", re.M)
+# A socket's flags, up to the end of its SOCKET_IN_… line(s).
+_FLAGS = re.compile(r"[^;]*?\);")
 
 
 def _enums(text: str) -> dict[str, list[str]]:
@@ -41,9 +45,14 @@ def _enums(text: str) -> dict[str, list[str]]:
 
 def _sockets(text: str, node: dict) -> None:
     enums = _enums(text)
-    for kind, dtype, ident, ui, enum_var in _SOCKET.findall(text):
+    for m in _SOCKET.finditer(text):
+        kind, dtype, ident, ui, enum_var = m.groups()
         if kind == "IN_":
             node["inputs"][ui] = (ident, dtype.lower())
+            flags = _FLAGS.match(text, m.end()).group(0)
+            # OSL_INTERNAL: linked by default only under OSL; the exporter's renders are SVM.
+            if "SocketType::LINK_" in flags and "OSL_INTERNAL" not in flags:
+                node["default_linked"].append(ident)
         elif kind == "OUT_":
             node["outputs"][ui] = ident
         else:
@@ -85,7 +94,7 @@ def generate(src: Path) -> dict:
         if not add:
             continue
         node = {"inputs": {}, "outputs": {}, "params": {},
-                "spatially_varying": m.group(1) in varying}
+                "spatially_varying": m.group(1) in varying, "default_linked": []}
         if "TEXTURE_MAPPING_DEFINE(" in body:
             _sockets(tex_mapping, node)
         _sockets(body, node)
@@ -109,8 +118,9 @@ def main(argv: list[str]) -> int:
             'scripts/gen_cycles_nodes.py\nfrom the base source; do not edit.\n\n'
             'NODES[xml_type] = {"inputs": {ui_name: (identifier, type)}, "outputs": {ui_name: '
             'identifier},\n"params": {identifier: (type, enum values or None)}, '
-            '"spatially_varying": bool}\n"""\n\nNODES = ' + pprint.pformat(nodes, width=100)
-            + "\n")
+            '"spatially_varying": bool,\n"default_linked": [identifiers of inputs Cycles links to '
+            'default coordinates when unlinked]}\n"""\n\nNODES = '
+            + pprint.pformat(nodes, width=100) + "\n")
     sys.path.insert(0, str(REPO / "addon"))
     from light_tree_ab.export.xml_writer import write_text_atomic
     write_text_atomic(OUT, text)

@@ -323,6 +323,30 @@ def test_guided_sky_sun(vector, guided):
     assert not guided_sky_sun(Graph(two, []))
 
 
+@pytest.mark.parametrize("world", ["constant", "noise", "nishita_sun_disc", "nishita_generated"])
+def test_a_world_texture_with_its_vector_unlinked_varies_in_space(scene, tmp_path, world):
+    """Cycles links a texture's unlinked Vector to default coordinates (ShaderGraph::
+    default_inputs), so the world varies in space and keeps its tree light: `background`, and
+    `sky_sun` for a Nishita sky with its sun disc, whose Vector Blender leaves unavailable. A
+    constant world has no tree light."""
+    tree = scene.world.node_tree
+    bg = tree.nodes["Background"]
+    if world == "noise":
+        tex = tree.nodes.new("ShaderNodeTexNoise")
+        tree.links.new(tex.outputs["Color"], bg.inputs["Color"])
+    elif world != "constant":
+        tex = tree.nodes.new("ShaderNodeTexSky")
+        tex.sky_type, tex.sun_disc = "NISHITA", world == "nishita_sun_disc"
+        assert tex.inputs[0].enabled == (world == "nishita_generated")
+        if world == "nishita_generated":
+            coord = tree.nodes.new("ShaderNodeTexCoord")
+            tree.links.new(coord.outputs["Generated"], tex.inputs[0])
+        tree.links.new(tex.outputs["Color"], bg.inputs["Color"])
+    kinds = _export(scene, tmp_path).light_kinds
+    assert ("background" in kinds) == (world != "constant")
+    assert ("sky_sun" in kinds) == (world == "nishita_sun_disc")
+
+
 @pytest.mark.parametrize("colour", ["constant", "blackbody", "checker"])
 def test_mesh_textured_kind(scene, tmp_path, colour):
     """A mesh light whose Emission colour is a texture is `mesh_textured`, which `exact` weighs

@@ -32,6 +32,10 @@ def test_table_knows_the_node_sockets_the_xml_needs():
     assert nodes["sky_texture"]["params"]["sky_type"][1][2] == "nishita_improved"
     assert nodes["texture_coordinate"]["spatially_varying"]
     assert not nodes["sky_texture"]["spatially_varying"]
+    # ShaderGraph::default_inputs links these when unlinked (a Texture Coordinate, a Geometry).
+    for texture in ("sky_texture", "environment_texture", "image_texture", "noise_texture"):
+        assert nodes[texture]["default_linked"] == ["vector"], texture
+    assert nodes["background_shader"]["default_linked"] == []
 
 
 def test_every_mapped_blender_node_has_a_cycles_type():

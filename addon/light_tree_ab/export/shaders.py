@@ -154,6 +154,12 @@ class ShaderGraphExporter:
         # it makes any connection, so the order does not matter.
         self.graph.nodes.append((xml_type, name, attrs))
         self._export_inputs(b_node, scope, name, spec, attrs)
+        # An input Cycles links to default coordinates when nothing feeds it (a texture's
+        # Vector: ShaderGraph::default_inputs) varies in space too. Blender leaves a Nishita
+        # sky's Vector unavailable while its sun disc is on, so there it is always unlinked.
+        linked = {dst for _, dst in self.graph.links}
+        self.graph.spatially_varying |= any(f"{name} {ident}" not in linked
+                                            for ident in spec["default_linked"])
         _note_emission(self.graph, name, xml_type, attrs)
         return name
 
