@@ -49,9 +49,11 @@ test: build venv
 	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) -m pytest -q tests
 	$(MAKE) test-blender
 
-# The A/B of the Figure-1-like .blend through the add-on's exporter (results/demo/).
+# The A/B of the demo .blend (the Figure-1 mix plus what every variant acts on: narrow-spread
+# area lights, a textured emitter, a cluster of point lights, a Nishita sky with its sun; see
+# docs/demo.md) through the add-on's exporter (results/demo/).
 demo: build venv
-	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/ab_render.py blend_files/figure1.blend \
+	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/ab_render.py blend_files/demo.blend \
 	  --samples 16 --seeds 4 --reference-samples 512 --percentage 60 --out results/demo
 
 # The earlier demo: the built-in Figure-1-like XML scene, one seed.

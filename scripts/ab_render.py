@@ -2,7 +2,8 @@
 """Headless A/B of the light tree variants on a .blend: export, render each variant × seed with
 the patched Cycles, and light tree off (`use_light_tree=false`, the flat distribution of Cycles
 without the tree) with the same samples and seeds, compare with a cached reference, write EXRs,
-report.json, report.md and a side-by-side PNG, and print the report's table.
+report.json, report.md, a side-by-side PNG and an enlarged crop of where the variants differ
+most, and print the report's opening sentences and its table.
 
     python scripts/ab_render.py SCENE.blend [--variants light_tree_energy=unscaled,scaled]
         [--samples 16] [--seeds 4] [--reference-samples 512] [--out DIR] [--binary PATH]
@@ -96,14 +97,16 @@ def main(argv: list[str]) -> int:
     except (runner.RenderError, ValueError, OSError, ImportError) as e:
         print(f"ab_render: error: {e}", file=sys.stderr)
         return 1
+    for line in done.headline:
+        print(f"ab_render: {line}")
     for warning in done.export.warnings:
         print(f"ab_render: warning: {warning}")
     for s in done.result.skipped:
         print(f"ab_render: not rendered: {s.socket}={s.value}: {s.reason}")
     for line in done.summary:
         print(f"ab_render: {line}")
-    print(f"ab_render: wrote {done.files['md']}, {done.files['json'].name}, "
-          f"{done.files['png'].name}")
+    print(f"ab_render: wrote {done.files['md']}, "
+          + ", ".join(done.files[k].name for k in ("json", "png", "crop") if k in done.files))
     return 0
 
 

@@ -12,7 +12,8 @@ design note's Figure-1-like mix of all of them (`figure1`); the benchmark suite'
 (26 496 emissive triangles, one mesh textured), `spot_array`, `narrow_spread`, `sun_env` (an
 HDR-like world with bright regions near the horizon and the zenith), `instanced` (scaled and
 instanced lights), `interior` (sky through a portal window and lamps) and `sun_lamps` (a weak
-sun, a dusk sky, street lamps and lit windows). Each scene function's
+sun, a dusk sky, street lamps and lit windows); `demo` (`make demo`'s) is the Figure-1 mix plus
+something every variant socket acts on. Each scene function's
 docstring says what it stresses. Deterministic: closed-form patterns, no random numbers.
 Render settings are the A/B's: Cycles on the CPU, fixed sample counts (no adaptive sampling,
 no denoising), small resolution.
@@ -228,8 +229,9 @@ def _packed_image_world(scene: bpy.types.Scene, name: str, rgb: np.ndarray, map_
                         rotation_z: float | None = None) -> None:
     """A world of one Environment Texture: `rgb` (rows bottom-up) as a packed float image, fed
     by Texture Coordinate ▸ Generated (through a Mapping rotated about z when given), with a
-    Manual importance map. The linked vector matters: Cycles keeps a world light (and its map)
-    only for a world shader that varies in space, and an unlinked vector does not count."""
+    Manual importance map. Cycles keeps a world light (and its map) only for a world shader
+    that varies in space; a texture's Vector counts linked or not (Cycles links an unlinked one
+    to default coordinates, ShaderGraph::default_inputs)."""
     h, w = rgb.shape[:2]
     img = bpy.data.images.new(name, w, h, alpha=True, float_buffer=True)
     img.pixels.foreach_set(np.concatenate([rgb, np.ones((h, w, 1))], axis=2).astype(np.float32)
@@ -449,6 +451,60 @@ def s_narrow_spread() -> None:
     light("Sun", "SUN", (0, 0, 6), (0.7, 0.0, 2.2), energy=0.4, angle=math.radians(5.0))
 
 
+def s_demo() -> None:
+    """`make demo`'s scene: one where every variant socket acts. The Figure-1 mix of
+    `s_figure1` (at 0.3 of its strength), plus nine large narrow-spread area lights (5–15°)
+    whose beams tile the visible floor and the wall (`exact`'s spread peak), a
+    checker-textured emissive panel on the wall (`exact`'s per-triangle mean), a tight
+    cluster of four small point lights (the point realignment's cluster) and, from
+    `world_nishita`, a Nishita sky whose sun disc lights the wall (`exact`'s sun irradiance,
+    the world sockets)."""
+    s_figure1()
+    # The mix at 0.3 of its strength, so that with the beams and the sun the image stays about
+    # in display range (the A/B's pictures clamp at 1).
+    for ob in bpy.context.scene.objects:
+        if ob.type == "LIGHT":
+            ob.data.energy *= 0.3
+    panel = bpy.data.materials["Panel.hot"].node_tree.nodes["Emission"].inputs["Strength"]
+    panel.default_value *= 0.3
+    # Large square lights (2.2 m) with narrow spreads: each beam's core, where the whole spread
+    # cone sees the light, is most of its footprint. Six tile the visible floor, three the wall.
+    beams = [((x, y, 4.6), (x, y, 0.0)) for y in (-2.2, 0.6) for x in (-2.8, 0.0, 2.8)]
+    beams += [((x, -1.6, 4.0), (x, 2.95, 2.2)) for x in (-2.8, 0.0, 2.8)]
+    for n, (pos, target) in enumerate(beams):
+        spread = 5.0 + 10.0 * ((n * 5) % 9) / 8.0          # 5° to 15°, mixed over the tiles
+        a = light(f"Area.spread{n}", "AREA", pos, energy=12.0, shape="SQUARE", size=2.2,
+                  spread=math.radians(spread), color=(1.0, 0.95, 0.9))
+        _aim(a, target)
+    _grid_mesh("Panel.checker", 25,
+               lambda gu, gv: np.stack([-3.5 + 2.0 * gu, 2.95 + 0.0 * gu, 3.2 + 1.2 * gv], -1),
+               textured_emission("Panel.checker", 8.0))
+    for n, (dx, dy) in enumerate(((-0.15, 0.0), (0.15, 0.0), (0.0, -0.15), (0.0, 0.15))):
+        light(f"Point.cluster{n}", "POINT", (1.6 + dx, -0.6 + dy, 1.6), energy=6.0,
+              color=(0.7, 0.85, 1.0), shadow_soft_size=0.03)
+
+
+def world_nishita(scene: bpy.types.Scene) -> None:
+    """A Nishita sky with its sun disc, 20° up behind the camera's left, lighting the wall,
+    dimmed to the lamps' level by the Background strength. Its Vector is unlinked (Blender
+    offers none while the sun disc is on): Cycles links it to Generated coordinates, keeps the
+    world's importance map and tree light, and samples the disc on its own
+    (export.world.guided_sky_sun)."""
+    world = bpy.data.worlds.new("Nishita")
+    world.use_nodes = True
+    tree = world.node_tree
+    sky = tree.nodes.new("ShaderNodeTexSky")
+    sky.sky_type = "NISHITA"
+    sky.sun_disc = True
+    sky.sun_size = math.radians(2.0)
+    sky.sun_elevation = math.radians(20.0)
+    sky.sun_rotation = math.radians(215.0)
+    bg = tree.nodes["Background"]
+    bg.inputs["Strength"].default_value = 0.018
+    tree.links.new(sky.outputs["Color"], bg.inputs["Color"])
+    scene.world = world
+
+
 def world_hdr(scene: bpy.types.Scene) -> None:
     """An HDR-like equirectangular world (a packed float image): a dim blue sky, a bright warm
     region 5° above the horizon and a cool one 10° from the zenith, a dark ground; Manual
@@ -607,6 +663,7 @@ SCENES: dict[str, tuple[Callable[[], None], Callable[[bpy.types.Scene], None]]] 
     "instanced": (s_instanced, world_color),
     "interior": (s_interior, world_interior_sky),
     "sun_lamps": (s_sun_lamps, world_dusk),
+    "demo": (s_demo, world_nishita),
 }
 
 

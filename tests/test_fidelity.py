@@ -44,7 +44,7 @@ def test_suite_has_the_scenes_the_issue_asks_for():
     assert len(names) >= 8
     assert {"point", "spot", "area", "sun", "mesh_light", "world_texture", "figure1",
             "points1000", "mesh_dense", "spot_array", "narrow_spread", "sun_env", "instanced",
-            "interior"} <= names
+            "interior", "demo"} <= names
 
 
 def _elements(xml: Path, tag: str) -> list[tuple[object, str | None]]:
@@ -67,7 +67,8 @@ def test_suite_scenes_have_what_they_stress(fidelity):
     _, out = fidelity
     lights = {name: [e for e, _ in _elements(out / name / "scene.xml", "light")
                      if e.get("light_type") != "background"]
-              for name in ("points1000", "spot_array", "narrow_spread", "instanced", "interior")}
+              for name in ("points1000", "spot_array", "narrow_spread", "instanced", "interior",
+                           "demo")}
     assert sum(l.get("light_type") == "point" for l in lights["points1000"]) == 1000
     emissive = sum(sum(int(n) - 2 for n in m.get("nverts").split())
                    for m, shader in _elements(out / "mesh_dense" / "scene.xml", "mesh")
@@ -85,6 +86,19 @@ def test_suite_scenes_have_what_they_stress(fidelity):
     assert any(l.get("is_portal") == "true" for l in lights["interior"])
     assert any(e.get("light_type") == "background"
                for e, _ in _elements(out / "interior" / "scene.xml", "light"))
+    # The demo (issue 15): narrow-spread area lights, a textured emitter, a cluster of point
+    # lights and a Nishita sky with its sun disc, beside the Figure-1 mix.
+    demo = out / "demo" / "scene.xml"
+    narrow = [float(l.get("spread")) for l in lights["demo"]
+              if l.get("light_type") == "area" and float(l.get("spread")) < math.radians(90)]
+    assert len(narrow) >= 6 and all(math.radians(5) - 1e-6 <= s <= math.radians(15) + 1e-6
+                                    for s in narrow)
+    assert _elements(demo, "checker_texture")
+    (sky, _), = _elements(demo, "sky_texture")
+    assert sky.get("sky_type") == "nishita_improved" and sky.get("sun_disc") == "true"
+    points = [l for l in lights["demo"] if l.get("light_type") == "point"]
+    assert len(points) >= 4 and {l.get("light_type") for l in lights["demo"]} >= \
+        {"point", "spot", "area", "distant"}
 
 
 @pytest.mark.parametrize("name", [b.name for b in BLENDS])

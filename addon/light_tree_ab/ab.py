@@ -5,9 +5,10 @@ all-default assignment, upstream's tree, is what the ratios are against) and eac
 render one high-sample reference at the defaults (all variants are unbiased, so they share it),
 cached by a hash of the scene, binary and settings; measure relMSE and RMSE against it and the
 render time the binary prints. A toggle that cannot change the scene (variants.can_change) is
-not rendered: it is listed with the reason. The light-tree-off baseline (baselines.TREE_OFF) is
-rendered beside them, same binary, samples and seeds, and every row gets its efficiency ratio
-against it.
+not rendered: it is listed with the reason. A toggle whose seed-0 render is bit-identical to the
+default's is not rendered further: it is listed (`ABResult.same_pixels`), not measured. The
+light-tree-off baseline (baselines.TREE_OFF) is rendered beside them, same binary, samples and
+seeds, and every row gets its efficiency ratio against it.
 
 Error model for the ratios: Monte Carlo error (relMSE) falls as 1/time, so relMSE × time is a
 variant's constant and efficiency = 1 / (relMSE × time). The equal-time error ratio (variant's
@@ -75,10 +76,12 @@ class ABJob:
 class ABResult:
     job: ABJob
     reference: Path
-    variants: list[VariantResult]         # the defaults first
+    variants: list[VariantResult]         # the defaults first, then those that differ from it
     skipped: list[Skipped]
     identical: list[str]                  # labels whose seed-0 image equals the default's
     tree_off: VariantResult               # baselines.TREE_OFF
+    # Variants whose seed-0 image equals the default's: rendered once, left out of the rest.
+    same_pixels: list[VariantResult] = field(default_factory=list)
 
     @property
     def rendered(self) -> list[VariantResult]:
@@ -140,6 +143,7 @@ def run(job: ABJob, progress: Optional[Callable[[str], None]] = None,
     tree_off = VariantResult(base_line.label, {}, base_line.integrator, base_line.key)
     # Seeds in the outer loop: every variant sees the same machine state, and a cancelled run
     # still has all variants for the seeds it finished.
+    same: list[VariantResult] = []
     for seed in range(job.seeds):
         for res in [results[0], tree_off, *results[1:]]:
             out = job.out / f"{res.key or variants.label(res.assignment)}_seed{seed}.exr"
@@ -154,10 +158,16 @@ def run(job: ABJob, progress: Optional[Callable[[str], None]] = None,
             res.render_times.append(r.render_time if r.render_time is not None else r.wall_time)
             res.relmse.append(compare.relmse(img, reference))
             res.rmse.append(compare.rmse(img, reference))
-    base = compare.read_rgb(results[0].files[0])
-    identical = [r.label for r in [tree_off, *results[1:]]
-                 if compare.bit_identical(compare.read_rgb(r.files[0]), base)]
-    return ABResult(job, ref, results, skipped, identical, tree_off)
+        if seed == 0:
+            # A variant with the default's pixels at seed 0 took the same samples: it does not
+            # change this scene, and its further seeds would only repeat the default's.
+            base = compare.read_rgb(results[0].files[0])
+            same = [r for r in results[1:]
+                    if compare.bit_identical(compare.read_rgb(r.files[0]), base)]
+            off_same = compare.bit_identical(compare.read_rgb(tree_off.files[0]), base)
+            results = [r for r in results if all(r is not x for x in same)]
+    identical = [tree_off.label] * off_same + [r.label for r in same]
+    return ABResult(job, ref, results, skipped, identical, tree_off, same)
 
 
 def _label(assignment: dict[str, str]) -> str:
@@ -176,3 +186,19 @@ def efficiency_ratio(result: VariantResult, against: VariantResult) -> float:
     """How many times as efficient `result` is as `against` (above 1: better); under
     relMSE ∝ 1/time, the inverse of its equal-time relMSE ratio against it."""
     return result.efficiency / against.efficiency if against.efficiency else math.inf
+
+
+def efficiency_ratio_ci(result: VariantResult, against: VariantResult) -> tuple[float, float,
+                                                                                float]:
+    """efficiency_ratio() and its 95 % interval (lo, hi) over the seeds, paired (seed i of both
+    rows): the delta method on the means of both rows' relMSE and render time
+    (compare.paired_product_ratio_ci), taken on the log of the ratio, so that the bounds stay
+    positive and the interval of the inverse ratio is the inverse interval."""
+    ratio = efficiency_ratio(result, against)
+    if not against.efficiency or not math.isfinite(result.efficiency):
+        return ratio, math.nan, math.nan
+    _, half = compare.paired_product_ratio_ci([against.relmse, against.render_times],
+                                              [result.relmse, result.render_times])
+    # paired_product_ratio_ci's half-width is 1.96 · ratio · (standard error of log ratio).
+    z_se = half / ratio
+    return ratio, ratio * math.exp(-z_se), ratio * math.exp(z_se)

@@ -25,9 +25,11 @@ STAGING_PREFIX = ".ltab-ab-"
 class ABOutput:
     result: ab.ABResult
     export: Any                     # export.scene.ExportResult
-    files: dict[str, Path]          # report.json, report.md, side_by_side.png, in the output folder
+    files: dict[str, Path]          # report.json, report.md, side_by_side.png (crop.png), in
+                                    # the output folder
     seed0: list[Path]               # each row's seed-0 EXR (tree off too), in the output folder
     summary: list[str]              # the report's table, a line per row (report.console_lines)
+    headline: list[str]             # the report's opening sentences (report.headline)
 
 
 def check_output_folder(out: Path) -> None:
@@ -100,7 +102,7 @@ def render(exported: Any, staging: Staging, requested: dict[str, list[str]], sam
     report_progress(Progress(total, total, "done"))
     return ABOutput(result, exported, {k: staging.final(p) for k, p in files.items()},
                     [staging.final(v.files[0]) for v in result.rendered],
-                    report.console_lines(data))
+                    report.console_lines(data), data["headline"])
 
 
 def run(depsgraph: Any, out: Path, requested: dict[str, list[str]], samples: int, seeds: int,

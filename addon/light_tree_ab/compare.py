@@ -66,13 +66,43 @@ def mean_ci(values: Sequence[float], z: float = 1.96) -> tuple[float, float]:
 def paired_ratio_ci(num: list[float], den: list[float]) -> tuple[float, float]:
     """Ratio of means and the half-width of its 95 % CI, by the delta method on paired seeds
     (num[i] and den[i] from the same seed)."""
-    a, b = np.asarray(num), np.asarray(den)
-    ma, mb = a.mean(), b.mean()
-    if len(a) < 2 or mb == 0:
-        return float(ma / mb) if mb else math.nan, math.nan
-    cov = np.cov(a, b, ddof=1)
-    var = (cov[0, 0] / mb**2 - 2 * ma * cov[0, 1] / mb**3 + ma**2 * cov[1, 1] / mb**4) / len(a)
-    return float(ma / mb), float(1.96 * math.sqrt(max(var, 0.0)))
+    return paired_product_ratio_ci([num], [den])
+
+
+def paired_product_ratio_ci(nums: Sequence[Sequence[float]],
+                            dens: Sequence[Sequence[float]]) -> tuple[float, float]:
+    """Π mean(nums[j]) / Π mean(dens[k]) and the half-width of its 95 % CI, by the delta method
+    on paired seeds (element i of every sequence from seed i): paired_ratio_ci for a ratio of
+    products of means, e.g. an efficiency ratio 1/(relMSE·t) over 1/(relMSE·t), where the
+    relMSE and the render time of both rows vary from seed to seed."""
+    x = np.asarray([*nums, *dens], dtype=np.float64)
+    m = x.mean(axis=1)
+    if np.any(m == 0):
+        return math.nan, math.nan
+    ratio = float(np.prod(m[:len(nums)]) / np.prod(m[len(nums):]))
+    if x.shape[1] < 2:
+        return ratio, math.nan
+    # d log(ratio) / d mean: +1/m for a numerator, −1/m for a denominator.
+    g = np.concatenate([1 / m[:len(nums)], -1 / m[len(nums):]])
+    var_log = float(g @ np.atleast_2d(np.cov(x, ddof=1)) @ g) / x.shape[1]
+    return ratio, float(1.96 * abs(ratio) * math.sqrt(max(var_log, 0.0)))
+
+
+def largest_difference_window(maps: Sequence[np.ndarray], base: np.ndarray,
+                              size: int) -> tuple[int, int, int]:
+    """(row, column, index into `maps`) of the size×size window (clamped to the image) where
+    the mean of one of `maps` differs most from the mean of `base` (per-pixel relMSE maps)."""
+    size = min(size, *base.shape[:2])
+
+    def window_means(a: np.ndarray) -> np.ndarray:
+        c = np.pad(np.cumsum(np.cumsum(a.astype(np.float64), 0), 1), ((1, 0), (1, 0)))
+        return (c[size:, size:] - c[:-size, size:] - c[size:, :-size] + c[:-size, :-size]) \
+            / (size * size)
+
+    b = window_means(base)
+    diffs = np.stack([np.abs(window_means(m) - b) for m in maps])
+    i, y, x = np.unravel_index(int(np.argmax(diffs)), diffs.shape)
+    return int(y), int(x), int(i)
 
 
 def to_srgb8(linear: np.ndarray, exposure: float = 0.0) -> np.ndarray:

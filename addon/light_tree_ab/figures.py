@@ -3,52 +3,105 @@ from __future__ import annotations
 
 import io
 from pathlib import Path
-from typing import Optional, Sequence
+from typing import Any, Optional, Sequence
 
 import numpy as np
 
 from . import compare
 from .export.xml_writer import write_bytes_atomic
 
+# (row, column, size) of a square window in image pixels, from the top left.
+Box = tuple[int, int, int]
 
-def side_by_side(path: Path, images: Sequence[tuple[str, np.ndarray]],
-                 reference: Optional[np.ndarray] = None, title: str = "") -> Path:
-    """Top row: the renders; bottom row (with a reference): per-pixel relMSE, log scale,
-    one colour scale shared by all maps so that the panels compare."""
+
+def error_scale(maps: Sequence[np.ndarray]) -> tuple[float, float]:
+    """The colour scale (vmin, vmax) of per-pixel relMSE maps: 1st to 99.5th percentile of
+    their positive values, at least a decade."""
+    positive = np.concatenate([m[m > 0].ravel() for m in maps] or [np.array([1e-6])])
+    if not positive.size:
+        return 1e-6, 1.0
+    vmin = max(float(np.percentile(positive, 1)), 1e-8)
+    return vmin, max(float(np.percentile(positive, 99.5)), vmin * 10)
+
+
+# Inches: a panel's width, the colour bar's, the gap between panels, the margins (the top one
+# for the figure's title and a panel's two-line title, the right one for the bar's labels), and
+# the room between the rows for the error maps' titles.
+PANEL, BAR, GAP, LEFT, RIGHT, TOP, BOTTOM, BETWEEN = 3.0, 0.15, 0.15, 0.1, 0.6, 0.8, 0.1, 0.35
+DPI = 110
+
+
+def figure_size(n: int, rows: int, h: int, w: int) -> tuple[float, float]:
+    """The figure's (width, height) in inches for n panels a row of h×w images."""
+    return (LEFT + n * (PANEL + GAP) + BAR + RIGHT,
+            TOP + rows * PANEL * h / w + (rows - 1) * BETWEEN + BOTTOM)
+
+
+def figure(images: Sequence[tuple[str, np.ndarray]], reference: Optional[np.ndarray] = None,
+           title: str = "", box: Optional[Box] = None,
+           scale: Optional[tuple[float, float]] = None) -> Any:
+    """The matplotlib Figure of side_by_side(). Every panel, render or error map, is the same
+    size: the colour bar has a column of its own beside the error maps."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.colors import LogNorm
+    from matplotlib.patches import Rectangle
 
     rows = 2 if reference is not None else 1
     n = len(images)
     h, w = images[0][1].shape[:2]
-    fig_w = 3.2 * n
-    fig, axes = plt.subplots(rows, n, figsize=(fig_w, rows * 3.2 * h / w + 0.6), squeeze=False)
+    fig_w, fig_h = figure_size(n, rows, h, w)
+    panel_h = PANEL * h / w
+    fig, axes = plt.subplots(rows, n + 1, figsize=(fig_w, fig_h), squeeze=False,
+                             gridspec_kw={"width_ratios": [1.0] * n + [BAR / PANEL]})
+    # Cells of the panels' own aspect: every panel fills its cell, none is shrunk to fit.
+    fig.subplots_adjust(left=LEFT / fig_w, right=1 - RIGHT / fig_w, bottom=BOTTOM / fig_h,
+                        top=1 - TOP / fig_h, wspace=GAP / ((n * PANEL + BAR) / (n + 1)),
+                        hspace=BETWEEN / panel_h)
     maps = [compare.relative_error_map(img, reference) for _, img in images] if rows == 2 else []
-    if maps:
-        positive = np.concatenate([m[m > 0].ravel() for m in maps] or [np.array([1e-6])])
-        vmin = max(float(np.percentile(positive, 1)), 1e-8) if positive.size else 1e-6
-        vmax = max(float(np.percentile(positive, 99.5)), vmin * 10) if positive.size else 1.0
+    vmin, vmax = scale or (error_scale(maps) if maps else (0.0, 1.0))
+
+    def mark(ax: Any) -> None:
+        if box is not None:
+            y, x, size = box
+            ax.add_patch(Rectangle((x - 0.5, y - 0.5), size, size, fill=False, lw=1.0,
+                                   edgecolor="cyan"))
+
     for i, (label, img) in enumerate(images):
         ax = axes[0][i]
         ax.imshow(compare.to_srgb8(img), interpolation="nearest")
         err = f"\nrelMSE {compare.relmse(img, reference):.4g}" if reference is not None else ""
         ax.set_title(label + err, fontsize=8)
         ax.axis("off")
+        mark(ax)
         if maps:
             ax = axes[1][i]
             im = ax.imshow(np.maximum(maps[i], vmin), norm=LogNorm(vmin=vmin, vmax=vmax),
                            cmap="inferno", interpolation="nearest")
             ax.set_title("per-pixel relMSE", fontsize=8)
             ax.axis("off")
+            mark(ax)
+    axes[0][n].axis("off")
     if maps:
-        fig.colorbar(im, ax=list(axes[1]), shrink=0.8, fraction=0.02)
+        fig.colorbar(im, cax=axes[1][n])
     if title:
         fig.suptitle(title, fontsize=9)
+    return fig
+
+
+def side_by_side(path: Path, images: Sequence[tuple[str, np.ndarray]],
+                 reference: Optional[np.ndarray] = None, title: str = "",
+                 box: Optional[Box] = None,
+                 scale: Optional[tuple[float, float]] = None) -> Path:
+    """Top row: the renders; bottom row (with a reference): per-pixel relMSE, log scale,
+    one colour scale shared by all maps so that the panels compare (`scale`, else
+    error_scale() of these maps). `box`: a window outlined on every panel."""
+    import matplotlib.pyplot as plt
+    fig = figure(images, reference, title, box, scale)
     buf = io.BytesIO()
     try:
-        fig.savefig(buf, format="png", dpi=110)
+        fig.savefig(buf, format="png", dpi=DPI)
     finally:
         plt.close(fig)
     write_bytes_atomic(path, buf.getvalue())

@@ -153,7 +153,7 @@ class LIGHTTREEAB_OT_render_ab(bpy.types.Operator):
         show_image(context, bpy.data.images[done.files["png"].name])
         for warning in done.export.warnings:
             self.report({'WARNING'}, warning)
-        for line in done.summary:   # the report's table, as ab_render.py prints it
+        for line in [*done.headline, *done.summary]:   # as ab_render.py prints them
             print(f"Light Tree A/B: {line}", flush=True)
         self.report({'INFO'}, f"A/B written to {done.files['md']}")
 
