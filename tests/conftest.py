@@ -42,6 +42,21 @@ def render(binary: Path, scene: Path, out: Path, variant: dict | None = None, sa
     return compare.read_rgb(out)
 
 
+def run_small_bench(script: Path, scene: str, out: Path, seeds: int, samples: int,
+                    reference_samples: int, timeout: int) -> tuple[Path, str]:
+    """One benchmark script (bench_exact.py, bench_selection.py) on one scene in `direct` mode
+    at 32x32, its references cached under `out`: (its output folder, its stdout)."""
+    import subprocess
+    import sys
+    proc = subprocess.run([sys.executable, str(script), "--scenes", scene, "--modes", "direct",
+                           "--seeds", str(seeds), "--samples", str(samples),
+                           "--reference-samples", str(reference_samples), "--width", "32",
+                           "--height", "32", "--out", str(out / "run"), "--cache",
+                           str(out / "cache")], capture_output=True, text=True, timeout=timeout)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return out / "run", proc.stdout
+
+
 def pytest_terminal_summary(terminalreporter):
     """Print the stress matrix's size in every run (CI's log shows it)."""
     from light_tree_ab import variants

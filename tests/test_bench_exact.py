@@ -9,21 +9,15 @@ import sys
 
 import pytest
 
-from conftest import REPO
+from conftest import REPO, run_small_bench
 
 SCRIPT = REPO / "scripts" / "bench_exact.py"
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory, patched, unpatched):
-    out = tmp_path_factory.mktemp("bench_exact")
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--scenes", "narrow_spread", "--modes",
-                           "direct", "--seeds", "2", "--samples", "2", "--reference-samples",
-                           "16", "--width", "32", "--height", "32", "--out", str(out / "run"),
-                           "--cache", str(out / "cache")],
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return out / "run"
+    return run_small_bench(SCRIPT, "narrow_spread", tmp_path_factory.mktemp("bench_exact"),
+                           seeds=2, samples=2, reference_samples=16, timeout=300)[0]
 
 
 def test_table_has_the_tree_off_line_and_its_ratios_agree(run):

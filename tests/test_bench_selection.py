@@ -10,21 +10,15 @@ import sys
 
 import pytest
 
-from conftest import REPO
+from conftest import REPO, run_small_bench
 
 SCRIPT = REPO / "scripts" / "bench_selection.py"
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory, patched, unpatched):
-    out = tmp_path_factory.mktemp("bench_selection")
-    proc = subprocess.run([sys.executable, str(SCRIPT), "--scenes", "sun_sky", "--modes",
-                           "direct", "--seeds", "3", "--samples", "2", "--reference-samples",
-                           "32", "--width", "32", "--height", "32", "--out", str(out / "run"),
-                           "--cache", str(out / "cache")],
-                          capture_output=True, text=True, timeout=600)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return out / "run", proc.stdout
+    return run_small_bench(SCRIPT, "sun_sky", tmp_path_factory.mktemp("bench_selection"),
+                           seeds=3, samples=2, reference_samples=32, timeout=600)
 
 
 def _row(folder):
