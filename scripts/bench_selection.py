@@ -41,7 +41,8 @@ from benchmark import BenchError, parser  # noqa: E402
 from benchmark.paired import (Line, check_modes, check_scenes, reference,  # noqa: E402
                               regions_worse, run_lines, scene_xml)
 
-DEFAULT_SETTING = "light_tree_world=irradiance light_tree_energy=exact"
+DEFAULT_SETTING = ("light_tree_world=irradiance light_tree_energy=exact "
+                   "light_tree_single_flat=true")
 # The setting must be at least this efficient as the better of the tree and tree off.
 PASS_RATIO = 0.95
 ORACLE_LIMIT = "weighs at most 64 lights"   # the oracle binary's error above its limit

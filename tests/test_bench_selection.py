@@ -36,7 +36,8 @@ def test_ratios_and_pass_follow_the_columns(run):
     folder, stdout = run
     r = _row(folder)
     num = {k: float(v) for k, v in r.items() if k not in ("scene", "mode", "setting", "better")}
-    assert r["setting"] == "light_tree_energy-exact_light_tree_world-irradiance"
+    assert r["setting"] == ("light_tree_energy-exact_light_tree_single_flat-true_"
+                           "light_tree_world-irradiance")
     for k in ("relmse_tree", "relmse_off", "relmse_setting", "relmse_oracle"):
         assert math.isfinite(num[k]) and num[k] > 0, k
     # The better line is the one with the higher efficiency: setting/better is the larger
@@ -77,4 +78,5 @@ def test_summary_is_the_tables_pass_and_oracle_columns(run):
     cells = full[0].strip("| ").split(" | ")
     assert short[0].strip("| ").split(" | ") == [*cells[:2], *cells[9:]]
     assert (folder / "summary.md").read_text().startswith(
-        "Setting: `light_tree_world=irradiance light_tree_energy=exact`.")
+        "Setting: `light_tree_world=irradiance light_tree_energy=exact "
+        "light_tree_single_flat=true`.")

@@ -54,6 +54,19 @@ def test_variant_changes_exactly_the_scenes_it_affects(name, value, scene, scene
     # else: every emitter rescaled alike, the same estimator up to float rounding.
 
 
+def test_single_emitter_flat_is_the_render_without_the_tree(scene_dir, tmp_path, patched):
+    """`light_tree_single_flat`: the one sun is sampled as with the light tree off, bit for bit
+    (the light manager hands the device the flat distribution instead of a tree)."""
+    xml = scene_dir / "sun_single.xml"
+    flat = render(patched, xml, tmp_path / "flat.exr", {"light_tree_single_flat": "true"},
+                  samples=8)
+    off = runner.render(runner.RenderJob(xml, tmp_path / "off.exr", 8, 3, {}, binary=patched,
+                                         extra_integrator={"use_light_tree": False}))
+    off = compare.read_rgb(off.output)
+    assert flat.any(), "the render is black: the test scene is broken"
+    assert compare.bit_identical(flat, off), f"max |single flat - tree off| = {abs(flat - off).max()}"
+
+
 def test_uniform_rescale_is_only_rounding(scene_dir, tmp_path, patched):
     """point and spot share the 1/(4 pi) factor: `unscaled` keeps their probabilities."""
     xml = scene_dir / "point_spot.xml"

@@ -18,7 +18,7 @@ import pytest
 
 from conftest import BUILD, REPO
 
-from light_tree_ab import runner
+from light_tree_ab import compare, runner
 from light_tree_ab.export import cycles_nodes
 from light_tree_ab.export.scene import export_depsgraph
 from light_tree_ab.export.world import guided_sky_sun
@@ -364,3 +364,43 @@ def test_mesh_textured_kind(scene, tmp_path, colour):
     kinds = _export(scene, tmp_path).light_kinds
     assert "mesh" in kinds
     assert ("mesh_textured" in kinds) == textured
+
+
+@pytest.mark.parametrize("lights", ["sun", "world", "sun+point", "sun+world", "sun+mesh"])
+def test_single_emitter_kind_is_what_the_binary_does(scene, tmp_path, patched, lights):
+    """`single_emitter` (what `light_tree_single_flat` acts on) is reported exactly where the
+    binary then samples without the tree: there the render under the toggle is the tree-off
+    render bit for bit; elsewhere it is the default render bit for bit."""
+    if "sun" in lights:
+        # Dim: its samples fall below the light threshold, which only the flat distribution
+        # applies, so the tree's render differs from tree off's.
+        _light("Sun", "SUN", (0, 0, 5), (0.3, 0.2, 0), energy=0.005, angle=math.radians(4))
+    if "point" in lights:
+        _light("Point", "POINT", (1, -1, 3), energy=100)
+    if "world" in lights:
+        tree = scene.world.node_tree
+        noise = tree.nodes.new("ShaderNodeTexNoise")
+        tree.links.new(noise.outputs["Color"], tree.nodes["Background"].inputs["Color"])
+    bpy.ops.mesh.primitive_plane_add(size=4.0, location=(0, 0, 0))
+    if "mesh" in lights:
+        mat, tree = _material("Glow")
+        em = tree.nodes.new("ShaderNodeEmission")
+        tree.links.new(em.outputs["Emission"], tree.nodes["Output"].inputs["Surface"])
+        bpy.ops.mesh.primitive_plane_add(size=0.5, location=(0, 0, 2))
+        bpy.context.active_object.data.materials.append(mat)
+    result = _export(scene, tmp_path)
+    single = "single_emitter" in result.light_kinds
+    assert single == (lights in ("sun", "world")), sorted(result.light_kinds)
+
+    def render(name, variant, extra):
+        job = runner.RenderJob(result.path, tmp_path / f"{name}.exr", 4, 1, variant,
+                               binary=patched, extra_integrator=extra)
+        return compare.read_rgb(runner.render(job).output)
+
+    flat = render("flat", {"light_tree_single_flat": "true"}, {})
+    other = (render("off", {}, {"use_light_tree": False}) if single else render("tree", {}, {}))
+    assert flat.any(), "the render is black: the test scene is broken"
+    assert compare.bit_identical(flat, other), f"max difference {abs(flat - other).max()}"
+    if single:
+        # The tree's render differs (it has no light threshold), so the check above can fail.
+        assert not compare.bit_identical(flat, render("tree", {}, {}))

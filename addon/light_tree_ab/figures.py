@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import io
+import re
 from pathlib import Path
 from typing import Any, Optional, Sequence
 
@@ -31,10 +32,20 @@ PANEL, BAR, GAP, LEFT, RIGHT, TOP, BOTTOM, BETWEEN = 3.0, 0.15, 0.15, 0.1, 0.6, 
 DPI = 110
 
 
-def figure_size(n: int, rows: int, h: int, w: int) -> tuple[float, float]:
-    """The figure's (width, height) in inches for n panels a row of h×w images."""
+# The height of one more line of an 8-point panel title, in inches.
+TITLE_LINE = 0.14
+
+
+def figure_size(n: int, rows: int, h: int, w: int,
+                title_lines: int = 1) -> tuple[float, float]:
+    """The figure's (width, height) in inches for n panels a row of h×w images, whose longest
+    label (see `wrap_label()`) takes `title_lines` lines."""
     return (LEFT + n * (PANEL + GAP) + BAR + RIGHT,
-            TOP + rows * PANEL * h / w + (rows - 1) * BETWEEN + BOTTOM)
+            top_margin(title_lines) + rows * PANEL * h / w + (rows - 1) * BETWEEN + BOTTOM)
+
+
+def top_margin(title_lines: int) -> float:
+    return TOP + TITLE_LINE * max(title_lines - 1, 0)
 
 
 def figure(images: Sequence[tuple[str, np.ndarray]], reference: Optional[np.ndarray] = None,
@@ -51,13 +62,15 @@ def figure(images: Sequence[tuple[str, np.ndarray]], reference: Optional[np.ndar
     rows = 2 if reference is not None else 1
     n = len(images)
     h, w = images[0][1].shape[:2]
-    fig_w, fig_h = figure_size(n, rows, h, w)
+    labels = [wrap_label(label) for label, _ in images]
+    title_lines = max(label.count("\n") + 1 for label in labels)
+    fig_w, fig_h = figure_size(n, rows, h, w, title_lines)
     panel_h = PANEL * h / w
     fig, axes = plt.subplots(rows, n + 1, figsize=(fig_w, fig_h), squeeze=False,
                              gridspec_kw={"width_ratios": [1.0] * n + [BAR / PANEL]})
     # Cells of the panels' own aspect: every panel fills its cell, none is shrunk to fit.
     fig.subplots_adjust(left=LEFT / fig_w, right=1 - RIGHT / fig_w, bottom=BOTTOM / fig_h,
-                        top=1 - TOP / fig_h, wspace=GAP / ((n * PANEL + BAR) / (n + 1)),
+                        top=1 - top_margin(title_lines) / fig_h, wspace=GAP / ((n * PANEL + BAR) / (n + 1)),
                         hspace=BETWEEN / panel_h)
     maps = [compare.relative_error_map(img, reference) for _, img in images] if rows == 2 else []
     vmin, vmax = scale or (error_scale(maps) if maps else (0.0, 1.0))
@@ -68,7 +81,7 @@ def figure(images: Sequence[tuple[str, np.ndarray]], reference: Optional[np.ndar
             ax.add_patch(Rectangle((x - 0.5, y - 0.5), size, size, fill=False, lw=1.0,
                                    edgecolor="cyan"))
 
-    for i, (label, img) in enumerate(images):
+    for i, ((_, img), label) in enumerate(zip(images, labels)):
         ax = axes[0][i]
         ax.imshow(compare.to_srgb8(img), interpolation="nearest")
         err = f"\nrelMSE {compare.relmse(img, reference):.4g}" if reference is not None else ""
@@ -88,6 +101,20 @@ def figure(images: Sequence[tuple[str, np.ndarray]], reference: Optional[np.ndar
     if title:
         fig.suptitle(title, fontsize=9)
     return fig
+
+
+def wrap_label(label: str, width: int = int(PANEL * 14)) -> str:
+    """A panel title broken into lines of at most about `width` characters (8-point text is
+    about 14 characters an inch) between a setting's assignments (before each socket name), so
+    that a long setting does not run over its neighbours' titles."""
+    parts = re.split(r"(?<=[ _])(?=light_tree_|background_|use_light_tree)", label)
+    lines = [parts[0]]
+    for part in parts[1:]:
+        if len(lines[-1]) + len(part) > width:
+            lines.append(part)
+        else:
+            lines[-1] += part
+    return "\n".join(lines)
 
 
 def side_by_side(path: Path, images: Sequence[tuple[str, np.ndarray]],

@@ -25,6 +25,10 @@ class Socket:
     kind: str = "enum"
     # The panel's label: short, it sits three panel levels deep in a narrow editor.
     label: str = ""
+    # True: where the toggle acts it keeps every selection probability (it changes how the
+    # emitter is picked, not how likely), so it never changes the estimator in the sense of
+    # `changes_estimator()`.
+    keeps_probabilities: bool = False
 
 
 # Light kinds, as the exporters report them. "area_spread": an area light with spread < 180°;
@@ -33,9 +37,10 @@ class Socket:
 # lights only (a single one never is; two far apart may not be, so this is a "can");
 # "sky_sun": a world whose one Nishita sun disc Cycles samples on its own (`exact` counts it by
 # its irradiance, see export.world.guided_sky_sun); "mesh_textured": a mesh light whose emission
-# is not a constant (`exact` weighs each triangle by its mean emission, on CPU devices).
+# is not a constant (`exact` weighs each triangle by its mean emission, on CPU devices);
+# "single_emitter": the scene's only emitter is one light (or the world), no emissive mesh.
 ALL_KINDS = ("point", "spot", "area", "area_spread", "sun", "mesh", "background",
-             "unnormalized", "point_cluster", "sky_sun", "mesh_textured")
+             "unnormalized", "point_cluster", "sky_sun", "mesh_textured", "single_emitter")
 
 # Kinds that make a toggle able to change a scene, but not certain to.
 MAY_KINDS = frozenset({"point_cluster"})
@@ -82,6 +87,14 @@ SOCKETS: dict[str, Socket] = {
                "sphere with no minimum importance (upstream), or by its irradiance at the "
                "shading point (the importance map's at the normal, or through the portals).",
                label="World"),
+        Socket("light_tree_single_flat", ("false", "true"), "false",
+               # A scene with one emitter is sampled through the flat distribution, as with
+               # the light tree off (same selection, no traversal; the light threshold applies).
+               {"true": {"single_emitter": "flat"}},
+               "With a single emitter, sample it without the tree, through the flat "
+               "distribution as with the light tree off: the tree would pick it with "
+               "probability one, so its traversal only costs time. Off upstream.",
+               kind="bool", label="Single Flat", keeps_probabilities=True),
     )
 }
 
@@ -107,6 +120,8 @@ def changes_estimator(name: str, kinds: frozenset[str] | set[str],
     an emitter the toggle rescales and another it rescales by a different factor or not at
     all; emissive meshes count on their own under `unscaled`, since dropping the area changes
     triangles of different sizes relative to each other."""
+    if SOCKETS[name].keeps_probabilities:
+        return False
     for v in _values(name, value):
         classes = SOCKETS[name].classes.get(v, {})
         # A kind that only may form what the toggle acts on proves nothing here.

@@ -153,15 +153,20 @@ def sun_sky(doc: CyclesXML, width: int, height: int) -> None:
     _sky_world(doc, strength=0.8)
 
 
-def sun_only(doc: CyclesXML, width: int, height: int) -> None:
-    """Two suns, black world: no light whose energy any variant changes."""
+def sun_single(doc: CyclesXML, width: int, height: int) -> None:
+    """One sun, black world: the scene's only emitter (what `light_tree_single_flat` acts on)."""
     _room(doc, width, height)
     _emission_shader(doc, "lamp")
     _lamp(doc, "distant", light_tfm((0, 0, 0), (0.5, 0.8, -0.6)), (2.0, 1.9, 1.7),
           angle=math.radians(2.0))
+    _black_world(doc)
+
+
+def sun_only(doc: CyclesXML, width: int, height: int) -> None:
+    """Two suns, black world: no light whose energy any variant changes."""
+    sun_single(doc, width, height)
     _lamp(doc, "distant", light_tfm((0, 0, 0), (-0.6, 0.3, -0.5)), (0.5, 0.6, 0.9),
           angle=math.radians(10.0))
-    _black_world(doc)
 
 
 def narrow_spread(doc: CyclesXML, width: int, height: int) -> None:
@@ -243,6 +248,7 @@ SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] 
     "area_mesh": (area_mesh, frozenset({"area", "mesh"})),
     "sun_sky": (sun_sky, frozenset({"sun", "point", "background"})),
     "sun_only": (sun_only, frozenset({"sun"})),
+    "sun_single": (sun_single, frozenset({"sun", "single_emitter"})),
     "narrow_spread": (narrow_spread, frozenset({"area_spread", "point", "sun"})),
     "points_grid": (points_grid, frozenset({"point", "point_cluster"})),
     "unnormalized": (unnormalized, frozenset({"point", "point_cluster", "spot", "area",

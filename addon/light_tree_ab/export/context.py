@@ -16,6 +16,9 @@ class ExportContext:
     folder: Path                                   # the scene file's; images go below it
     warnings: list[str] = field(default_factory=list)
     kinds: set[str] = field(default_factory=set)
+    # Lights the light tree holds as emitters (the world's only where it is one; portals not),
+    # for the kind "single_emitter" (see `scene.export_scene`).
+    lights: int = 0
 
     def warn(self, text: str) -> None:
         if text not in self.warnings:

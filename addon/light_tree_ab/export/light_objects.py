@@ -44,4 +44,5 @@ def export_light(ctx: ExportContext, shaders: Shaders, inst: Any, ob: Any) -> bo
     if kind == "point" and "point" in ctx.kinds:
         ctx.kinds.add("point_cluster")  # two or more: the tree may group them
     ctx.kinds.add(kind)
+    ctx.lights += not attrs["is_portal"]
     return bool(attrs["is_portal"])

@@ -82,4 +82,8 @@ def export_depsgraph(depsgraph: Any, path: os.PathLike | str) -> ExportResult:
     # After the lights: a portal makes the world a light too (sync_background_light()).
     export_world(ctx, shaders, scene, view_layer, use_portal)
     write_text_atomic(path, ctx.doc.tostring())
+    if ctx.lights == 1 and "mesh" not in ctx.kinds:
+        # The one emitter `light_tree_single_flat` samples without the tree (an emissive mesh
+        # keeps the tree: its triangles are emitters).
+        ctx.kinds.add("single_emitter")
     return ExportResult(path, width, height, scene.cycles.samples, ctx.kinds, ctx.warnings)

@@ -46,6 +46,8 @@ def export_world(ctx: ExportContext, shaders: Shaders, scene: Any, view_layer: A
     if light is not None:
         with ctx.doc.state(shader="default_background"):
             ctx.doc.light("background", [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], **light)
+        # The world is a tree emitter where it varies in space, or where a portal lets it in.
+        ctx.lights += light["use_mis"] and (graph.spatially_varying or use_portal)
         # Cycles drops the world's importance map and tree light unless the world shader
         # varies in space (light.cpp: has_surface_spatial_varying); only then can the
         # background variants act on it.
