@@ -142,12 +142,13 @@ def test_console_lines_use_the_reports_words(figure1_run):
 
 
 def test_a_toggle_that_cannot_change_the_scene_is_not_rendered(tmp_path, patched):
-    # sun.blend: a sun and a constant world. No light the energy toggles rescale.
+    # sun.blend: a sun and a constant world. No light the energy toggles rescale; its one
+    # emitter is what light_tree_single_flat acts on, the only toggle rendered.
     proc = _run(str(REPO / "blend_files" / "sun.blend"), *FAST, "--out", str(tmp_path),
                 "--binary", str(patched))
     assert proc.returncode == 0, proc.stderr
     data = json.loads((tmp_path / "report.json").read_text())
-    assert [v["label"] for v in data["variants"]] == ["default"]
+    assert [v["label"] for v in data["variants"]] == ["default", "light_tree_single_flat=true"]
     skipped = {(s["socket"], s["value"]) for s in data["not_rendered"]}
     assert ("light_tree_energy", "unscaled") in skipped and ("background_energy", "mean") in skipped
     assert "sun" in next(s["reason"] for s in data["not_rendered"])
@@ -206,13 +207,18 @@ def demo_run(tmp_path_factory, patched) -> tuple[Path, str]:
 
 def test_demo_scene_has_a_light_every_variant_acts_on_and_each_changes_pixels(demo_run):
     """Issue 15: on the demo, no toggle is left out (no light it acts on) and none has the
-    default's pixels; each one's renders differ from the default's."""
+    default's pixels; each one's renders differ from the default's. The exception is
+    light_tree_single_flat, which acts only on a scene of one emitter: it is left out, saying
+    so."""
     from light_tree_ab import compare, variants
     out, _ = demo_run
     data = json.loads((out / "report.json").read_text())
-    assert data["not_rendered"] == [] and data["same_pixels_as_default"] == []
+    assert [(s["socket"], s["value"]) for s in data["not_rendered"]] == [
+        ("light_tree_single_flat", "true")]
+    assert "single_emitter" in data["not_rendered"][0]["reason"]
+    assert data["same_pixels_as_default"] == []
     every = [f"{name}={v}" for name, s in variants.SOCKETS.items() for v in s.values
-             if v != s.default]
+             if v != s.default and name != "light_tree_single_flat"]
     assert [v["label"] for v in data["variants"]] == ["default", *every]
     assert {"area_spread", "mesh_textured", "sky_sun", "background",
             "point_cluster"} <= set(data["light_kinds"])

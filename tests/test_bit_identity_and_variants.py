@@ -108,3 +108,13 @@ def test_runner_rejects_unknown_value_before_rendering(scene_dir, tmp_path, patc
         runner.render(runner.RenderJob(scene_dir / "figure1.xml", tmp_path / "x.exr", 1, 0,
                                        {"light_tree_energy": "exakt"}, binary=patched))
     assert not (tmp_path / "x.exr").exists()
+
+
+def test_a_render_reports_its_own_cpu_time(scene_dir, tmp_path, patched):
+    """RenderResult.cpu_time, the time of a binary that prints none (main's standalone, for
+    scripts/upstream_suite.py): the child's user + system time, which holds the render time it
+    prints, and with one render thread stays near its wall time."""
+    res = runner.render(runner.RenderJob(scene_dir / "sun_single.xml", tmp_path / "a.exr", 16, 1,
+                                         binary=patched, threads=1))
+    assert res.render_time is not None and 0 < res.render_time <= res.cpu_time * 1.05
+    assert res.cpu_time <= 2.0 * res.wall_time

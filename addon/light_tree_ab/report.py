@@ -139,8 +139,11 @@ def headline(data: dict) -> list[str]:
     lines = [f"`default` (upstream's light tree): "
              f"{_as_efficient(base, 'tree_off', 'light tree off')}, {_verdict(base, 'tree_off')}."]
     for v in data["variants"][1:]:
-        lines.append(f"`{v['label']}` (rescales the tree energy of "
-                     f"{_acts_on(v, data['light_kinds'])}): "
+        (socket, _), = v["assignment"].items()
+        acts = ("samples the scene's one emitter without the tree"
+                if variants.SOCKETS[socket].keeps_probabilities else
+                f"rescales the tree energy of {_acts_on(v, data['light_kinds'])}")
+        lines.append(f"`{v['label']}` ({acts}): "
                      f"{_as_efficient(v, 'default', 'the defaults')}, {_verdict(v, 'default')}; "
                      f"{_as_efficient(v, 'tree_off', 'light tree off')}.")
     if data["same_pixels_as_default"]:

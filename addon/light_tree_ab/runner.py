@@ -65,6 +65,9 @@ class RenderResult:
     render_time: Optional[float]    # seconds, as printed by the patched binary; None if absent
     wall_time: float                # seconds, the whole process (scene load included)
     log: str
+    # CPU seconds of the process, user + system, scene load included: the time of a binary
+    # that prints no render time (upstream's, which lacks patch 0005).
+    cpu_time: float = 0.0
 
 
 _RENDER_TIME = re.compile(r"^Render time: ([0-9.eE+-]+) s$", re.M)
@@ -131,7 +134,9 @@ def render(job: RenderJob, progress: Optional[Callable[[float], None]] = None,
                     raise RenderError("render cancelled")
             else:
                 buf += ch
-        rc = proc.wait()
+        # wait4: the exit status and the child's own CPU time (no other child's).
+        _, status, usage = os.wait4(proc.pid, 0)
+        rc = proc.returncode = os.waitstatus_to_exitcode(status)
         wall = time.perf_counter() - start
         log = "".join(chunks)
         if rc != 0:
@@ -142,7 +147,8 @@ def render(job: RenderJob, progress: Optional[Callable[[float], None]] = None,
                               f"{_last_error_line(log)}")
         m = _RENDER_TIME.search(log)
         os.replace(tmp_out, job.output)
-    return RenderResult(job.output, float(m.group(1)) if m else None, wall, log)
+    return RenderResult(job.output, float(m.group(1)) if m else None, wall, log,
+                        usage.ru_utime + usage.ru_stime)
 
 
 def camera_resolution(scene: Path) -> tuple[int, int]:

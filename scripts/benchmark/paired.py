@@ -102,12 +102,13 @@ def regions_worse(cand: list[np.ndarray], base: list[np.ndarray]) -> np.ndarray:
 
 
 def run_lines(xml: Path, scene: str, mode: str, lines: dict[str, Line], ref: np.ndarray,
-              seeds: int, samples: int, out: Path, skip=None, threads: int = 0
-              ) -> dict[str, Runs]:
+              seeds: int, samples: int, out: Path, skip=None, threads: int = 0,
+              clock=lambda result: result.render_time) -> dict[str, Runs]:
     """Render every line at `samples` for seeds 1..`seeds`, the order reversed on odd seeds,
     with `threads` render threads (0: all cores). Keeps seed 1's EXR of each line in `out`. `skip(name, error)`: called when a line's render
     fails with a RenderError; it returns True to drop that line (e.g. the oracle over its
-    emitter limit) or False to re-raise."""
+    emitter limit) or False to re-raise. `clock(RenderResult)`: a render's time (default: the
+    render time the patched binary prints)."""
     runs = {name: Runs() for name in lines}
     dropped: set[str] = set()
     for seed in range(seeds):
@@ -129,7 +130,7 @@ def run_lines(xml: Path, scene: str, mode: str, lines: dict[str, Line], ref: np.
             img = compare.read_rgb(exr)
             r = runs[name]
             r.errors.append(compare.relmse(img, ref))
-            r.times.append(res.render_time)
+            r.times.append(clock(res))
             r.regions.append(region_errors(img, ref))
             if r.first is None:
                 r.first = img

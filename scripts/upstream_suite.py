@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""Benchmark (not a test): the 4.3.2 suite on blender/cycles main's binary, without and with the
+pull requests of upstream/, the renders issue 13 asks of `upstream_build.sh`'s builds.
+
+    python scripts/upstream_suite.py --base BASE_CYCLES --pr PR_CYCLES [--scenes a.blend,...]
+        [--seeds 4] [--samples 16] [--reference-samples 1024] [--out DIR]
+
+BASE_CYCLES / PR_CYCLES: what `scripts/upstream_build.sh` printed for a checkout at
+upstream/BASE and for one with `scripts/upstream_apply.sh` applied. Each scene is exported
+through the add-on (the benchmark suite's export, 4.3.2 XML) and rewritten in main's syntax
+(`scripts/upstream_xml.py`), then rendered in full-path mode with clamping off, one thread,
+seed by seed in alternating order:
+- a scene without a spread-limited area light (the export's `area_spread` kind) must render
+  bit-identical pixels with and without the PRs (PR 02 changes only such lights' energy);
+- a scene with one gets the PRs' equal-time efficiency against main, 1 / (relMSE × CPU time),
+  paired over seeds, relMSE against a reference of main at --reference-samples (all threads).
+  CPU time is the process's, scene load included (main's standalone prints no render time).
+It prints and writes table.md / table.csv (results/upstream_suite/<UTC date>/ by default).
+Exit status 1 if a scene without spread light is not bit-identical.
+"""
+from __future__ import annotations
+
+import sys
+from datetime import datetime, timezone
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from light_tree_ab import compare, runner  # noqa: E402
+from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
+from benchmark import BenchError, parser  # noqa: E402
+from benchmark.paired import Line, MODES, check_scenes, run_lines  # noqa: E402
+from benchmark import suite  # noqa: E402
+from benchmark.tables import write_csv  # noqa: E402
+import upstream_xml  # noqa: E402
+
+def _identical(xml: Path, scene: str, seed: int, lines: dict[str, Line], samples: int,
+               out: Path) -> bool:
+    """Whether both binaries render seed `seed` of the scene bit for bit alike."""
+    images = []
+    for name, line in lines.items():
+        exr = out / f"{scene}-{name.replace(' ', '').replace('+', '_')}-{seed}.exr"
+        runner.render(runner.RenderJob(xml, exr, samples, seed, binary=line.binary, threads=1,
+                                       extra_integrator=MODES["full"]))
+        images.append(compare.read_rgb(exr))
+        exr.unlink()
+    return compare.bit_identical(*images)
+
+
+def main(argv: list[str]) -> int:
+    blends = sorted(str(p) for p in (runner.REPO_ROOT / "blend_files").glob("*.blend"))
+    ap = parser("upstream_suite", __doc__)
+    ap.add_argument("--base", type=Path, required=True, help="main's cycles at upstream/BASE")
+    ap.add_argument("--pr", type=Path, required=True, help="main's cycles with the PRs")
+    ap.add_argument("--scenes", default=",".join(blends))
+    ap.add_argument("--seeds", type=int, default=4)
+    ap.add_argument("--samples", type=int, default=16)
+    ap.add_argument("--reference-samples", type=int, default=1024)
+    ap.add_argument("--width", type=int, default=160)
+    ap.add_argument("--height", type=int, default=128)
+    ap.add_argument("--out", type=Path, default=None)
+    args = ap.parse_args(argv)
+    tokens = args.scenes.split(",")
+    check_scenes(tokens)
+    if not all(t.endswith(".blend") for t in tokens):
+        raise BenchError("--scenes takes .blend files (the suite's exports), not built-in scenes")
+    if args.seeds < 2:
+        raise BenchError("--seeds must be at least 2 (confidence intervals)")
+    base, pr = runner.check_binary(args.base), runner.check_binary(args.pr)
+    out = args.out or (runner.REPO_ROOT / "results" / "upstream_suite" /
+                       datetime.now(timezone.utc).strftime("%Y-%m-%d"))
+    out.mkdir(parents=True, exist_ok=True)
+
+    lines = {"main": Line({}, {}, base), "main + PRs": Line({}, {}, pr)}
+    cells = ["scene", "spread light", "seeds bit-identical", "relMSE main", "relMSE main + PRs",
+             "CPU s main", "CPU s main + PRs", "efficiency PRs / main"]
+    md = ["| " + " | ".join(cells) + " |", "|" + "---|" * len(cells)]
+    rows, failures = [], 0
+    for token in tokens:
+        sc = suite.prepare_scene(token, out / "scenes", args.width, args.height)
+        xml = sc.xml.with_name("scene-main.xml")
+        write_text_atomic(xml, upstream_xml.convert(sc.xml.read_text(), str(sc.xml)))
+        spread = "area_spread" in sc.kinds
+        row = {"scene": sc.name, "spread": spread}
+        if spread:
+            ref_path = out / f"{sc.name}-reference.exr"
+            runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
+                                           binary=base, extra_integrator=MODES["full"]))
+            runs = run_lines(xml, sc.name, "full", lines, compare.read_rgb(ref_path),
+                             args.seeds, args.samples, out, threads=1,
+                             clock=lambda res: res.cpu_time)
+            eff = {k: r.efficiencies() for k, r in runs.items()}
+            ratio = compare.paired_ratio_ci(eff["main + PRs"], eff["main"])
+            rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
+            t = {k: sum(r.times) / len(r.times) for k, r in runs.items()}
+            row.update(relmse_main=rel["main"][0], relmse_pr=rel["main + PRs"][0],
+                       cpu_main=t["main"], cpu_pr=t["main + PRs"], ratio=ratio[0],
+                       ratio_ci=ratio[1])
+            text = ["yes", "—", f"{rel['main'][0]:.4f} ± {rel['main'][1]:.4f}",
+                    f"{rel['main + PRs'][0]:.4f} ± {rel['main + PRs'][1]:.4f}",
+                    f"{t['main']:.2f}", f"{t['main + PRs']:.2f}",
+                    f"{ratio[0]:.2f} ± {ratio[1]:.2f}"]
+        else:
+            same = sum(_identical(xml, sc.name, seed, lines, args.samples, out)
+                       for seed in range(1, args.seeds + 1))
+            failures += same != args.seeds
+            row.update(identical=same, seeds=args.seeds)
+            text = ["no", f"{same} of {args.seeds}" + ("" if same == args.seeds else " **no**"),
+                    "", "", "", "", ""]
+        rows.append(row)
+        md.append("| " + " | ".join([sc.name, *text]) + " |")
+        print(md[-1], flush=True)
+    header = (f"{args.seeds} seeds, {args.samples} spp, {args.width}x{args.height}, full "
+              f"paths, clamping off, one render thread, CPU time of the process; reference "
+              f"{args.reference_samples} spp of main; ± is a 95 % interval over seeds (paired "
+              f"for the ratio).\n\n")
+    write_text_atomic(out / "table.md", header + "\n".join(md) + "\n")
+    write_csv(out / "table.csv", rows)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except (BenchError, runner.RenderError, upstream_xml.ConvertError) as e:
+        print(f"upstream_suite: error: {e}", file=sys.stderr)
+        sys.exit(1)
