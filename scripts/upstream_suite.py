@@ -116,7 +116,9 @@ def main(argv: list[str]) -> int:
               f"{args.reference_samples} spp of main; ± is a 95 % interval over seeds (paired "
               f"for the ratio).\n\n")
     write_text_atomic(out / "table.md", header + "\n".join(md) + "\n")
-    write_csv(out / "table.csv", rows)
+    write_csv(out / "table.csv", rows, fields=["scene", "spread", "identical", "seeds",
+                                               "relmse_main", "relmse_pr", "cpu_main",
+                                               "cpu_pr", "ratio", "ratio_ci"])
     return 1 if failures else 0
 
 
