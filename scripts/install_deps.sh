@@ -11,7 +11,9 @@ pkgs=(make cmake ninja-build ccache g++ pkg-config xz-utils patch patchelf libfr
       libboost-date-time-dev libboost-locale-dev libboost-system-dev
       # Python side: venv, and the X11/GL runtime libraries the bpy 4.3.0 wheel links to.
       python3-venv libx11-6 libxrender1 libxxf86vm1 libxfixes3 libxi6 libxkbcommon0 libxext6
-      libgl1 libsm6 libice6 libgomp1)
+      libgl1 libsm6 libice6 libgomp1
+      # The upstream series' style check (tests/test_patch_style.py, .clang-format).
+      clang-format)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -7,8 +7,9 @@
 #
 # stdout: one line, a `cycles` to run from this machine (bin=$(scripts/upstream_build.sh TREE));
 # progress and the test report go to stderr. Exit 1 if configure or build fails, if a GoogleTest
-# does not build or fails, or if a src/test/*_test.cpp that TREE adds or changes since
-# upstream/BASE is not built at all.
+# does not build or fails, if a src/test/*_test.cpp that TREE adds or changes since
+# upstream/BASE is not built at all, or if clang-format (where installed) with the project's
+# .clang-format would change a line TREE changes since upstream/BASE.
 #
 # Where it builds. blender/cycles main needs OpenColorIO >= 2.2 (src/util/colorspace.cpp:
 # ColorSpace::hasAlias, Config::getRoleColorSpace(name), CPUProcessor::apply(const ImageDesc&));
@@ -389,7 +390,25 @@ EOF
   "$out" --version > /dev/null 2>&1 || die "$out does not run here (try: $out --version)"
 fi
 
+# --- The style of what TREE changes since upstream/BASE: clang-format (the host's) with the
+# project's .clang-format, upstream's settings restated, on the changed lines only. ---
+style_failed=''
+base_commit=$(sed -n 's/^commit=//p' "$here/upstream/BASE")
+if ! command -v clang-format > /dev/null; then
+  echo "$prog: clang-format is not installed: the style of the changes was not checked"
+elif git -C "$tree" cat-file -e "$base_commit^{commit}" 2> /dev/null; then
+  style=$(cd "$tree" && git clang-format --binary clang-format --style "file:$here/.clang-format" \
+            --diff "$base_commit" -- 2>&1 || true)
+  if printf '%s\n' "$style" | grep -q '^diff --git'; then
+    printf '%s\n' "$style"
+    style_failed="clang-format would change the lines above"
+  else
+    echo "$prog: style: clang-format leaves every line changed since $base_commit as it is"
+  fi
+fi
+
 total=${#targets[@]}
+[ -z "$style_failed" ] || die "$style_failed (.clang-format: upstream's settings)"
 if [ ${#failed[@]} -gt 0 ] || [ ${#build_failed[@]} -gt 0 ]; then
   all_failed=("${failed[@]}" "${build_failed[@]}")
   die "${#all_failed[@]} of $total GoogleTest executables failed: ${all_failed[*]}"

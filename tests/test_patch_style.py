@@ -1,0 +1,153 @@
+"""The shape of both patch series, checked offline (issue 13): one author for every patch, the
+upstream pull requests' titles and messages in Blender's style and naming nothing of this
+project, and their C++ formatted as upstream formats it (clang-format with the project's
+.clang-format, which restates upstream's settings). The applied tree itself is checked in a
+session with the fetched tree: `git clang-format --diff BASE` (docs/upstream.md)."""
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+
+from conftest import REPO
+
+CLANG_FORMAT = shutil.which("clang-format")
+STYLE = REPO / ".clang-format"
+SERIES_432 = sorted((REPO / "cycles_patch").glob("*.patch"))
+UPSTREAM = sorted((REPO / "upstream").glob("*/*.patch"))
+AUTHOR = next(l for l in (REPO / "PATCH_AUTHOR").read_text().splitlines()
+              if l.strip() and not l.startswith("#"))
+# Names of this project that an upstream message must not carry (issue 13: "no paths or names
+# of this project"): its scripts, scenes, tools and words for its own things.
+PROJECT_WORDS = re.compile(r"bench_\w+|\w+\.py\b|blend_files|\.blend\b|Figure[- ]?1|figure1|"
+                           r"stress matrix|Light Tree A/B|light-tree-ab|ltab|cycles_patch|"
+                           r"4\.3\.2 series|issue #?\d+", re.I)
+CPP = (".cpp", ".h", ".hpp", ".cc")
+
+
+@dataclass
+class FileDiff:
+    path: str
+    new: bool
+    hunks: list[list[str]] = field(default_factory=list)   # each hunk's lines, with +/-/space
+
+
+@dataclass
+class Patch:
+    author: str
+    subject: str
+    body: list[str]
+    files: list[FileDiff]
+
+
+def parse(path: Path) -> Patch:
+    text = path.read_text()
+    head, _, rest = text.partition("\n\n")
+    fields: dict[str, str] = {}
+    key = ""
+    for line in head.splitlines():
+        if line.startswith(" ") and key:
+            fields[key] += line          # a folded header line
+        elif ": " in line:
+            key, _, value = line.partition(": ")
+            fields[key] = value
+    subject = re.sub(r"^\[PATCH[^\]]*\]\s*", "", fields["Subject"])
+    message, _, diff = rest.partition("\n---\n")
+    files: list[FileDiff] = []
+    lines = diff.splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("diff --git "):
+            files.append(FileDiff(line.split(" b/", 1)[1], False))
+        elif line.startswith("--- /dev/null") and files:
+            files[-1].new = True
+        elif line.startswith("@@") and files:
+            files[-1].hunks.append([])
+        elif files and files[-1].hunks and line[:1] in ("+", "-", " ") and \
+                not line.startswith(("+++ ", "--- ")):
+            files[-1].hunks[-1].append(line)
+    return Patch(fields["From"], subject, message.splitlines(), files)
+
+
+@pytest.mark.parametrize("path", SERIES_432 + UPSTREAM, ids=lambda p: p.name[:40])
+def test_every_patch_of_both_series_has_the_one_author(path):
+    assert parse(path).author == AUTHOR
+
+
+@pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
+def test_upstream_title_is_an_imperative_cycles_title(path):
+    subject = parse(path).subject
+    assert subject.startswith("Cycles: "), subject
+    assert len(subject) <= 80, f"{len(subject)} characters: {subject}"
+    # The verb after the last "Area: " prefix: imperative, not "Adds", "Added", "Adding".
+    verb = re.split(r": ", subject)[-1].split()[0]
+    assert not re.search(r"(ed|ing)$", verb) and not re.fullmatch(r"[A-Za-z]+[^s]s", verb), \
+        f"'{verb}' is not an imperative verb: {subject}"
+
+
+@pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
+def test_upstream_message_names_nothing_of_this_project_and_fits_72_columns(path):
+    p = parse(path)
+    for line in [p.subject, *p.body]:
+        found = PROJECT_WORDS.search(line)
+        assert not found, f"'{found.group(0)}' in: {line}"
+    long = [line for line in p.body if len(line) > 72]
+    assert not long, long
+
+
+def _clang_format(code: str, lines: list[tuple[int, int]] | None = None,
+                  name: str = "x.cpp") -> str:
+    cmd = [CLANG_FORMAT, f"--style=file:{STYLE}", f"--assume-filename={name}"]
+    cmd += [f"--lines={a}:{b}" for a, b in lines or []]
+    return subprocess.run(cmd, input=code, capture_output=True, text=True, check=True).stdout
+
+
+def unformatted(f: FileDiff) -> list[str]:
+    """The added lines of `f` that clang-format would change: a new file as a whole; a change
+    hunk by hunk, each hunk's new side formatted only on its added lines (its context keeps
+    the indentation the hunk starts at)."""
+    bad = []
+    if f.new:
+        code = "\n".join(l[1:] for h in f.hunks for l in h if l[0] == "+") + "\n"
+        if _clang_format(code, name=f.path) != code:
+            bad.append(f"{f.path}: the new file is not clang-formatted")
+        return bad
+    for hunk in f.hunks:
+        new = [l for l in hunk if l[0] != "-"]
+        # A preprocessor line's indentation (IndentPPDirectives) depends on the #if nesting
+        # around the hunk, which the hunk does not show: left to the in-session tree check.
+        added = [i + 1 for i, l in enumerate(new) if l[0] == "+" and
+                 not l[1:].lstrip().startswith("#")]
+        if not added:
+            continue
+        code = "\n".join(l[1:] for l in new) + "\n"
+        out = _clang_format(code, [(i, i) for i in added], f.path)
+        if out != code:
+            first = next(l for l in new if l[0] == "+")
+            bad.append(f"{f.path}: hunk at '{first[1:].strip()[:60]}' is not clang-formatted")
+    return bad
+
+
+@pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
+def test_upstream_code_is_clang_formatted(path):
+    assert CLANG_FORMAT, "clang-format is missing (scripts/install_deps.sh installs it)"
+    p = parse(path)
+    bad = [b for f in p.files if f.path.endswith(CPP) for b in unformatted(f)]
+    assert not bad, bad
+    for f in p.files:
+        for hunk in f.hunks:
+            for line in hunk:
+                if line[0] == "+" and f.path.endswith(CPP):
+                    assert "\t" not in line and line == line.rstrip(), (f.path, line)
+
+
+def test_the_format_check_finds_a_badly_formatted_hunk():
+    """A negative control: the same check on a hunk whose added line is misformatted."""
+    assert CLANG_FORMAT, "clang-format is missing (scripts/install_deps.sh installs it)"
+    good = FileDiff("src/scene/x.cpp", False, [[" void f()", " {", "+  int x = 1;", " }"]])
+    bad = FileDiff("src/scene/x.cpp", False, [[" void f()", " {", "+  int  x=1 ;", " }"]])
+    assert unformatted(good) == []
+    assert len(unformatted(bad)) == 1
