@@ -40,22 +40,12 @@ def test_default_renders_bit_identically(seed, tmp_path, patched, unpatched):
         f"{int((a != b).any(axis=2).sum())} pixels differ")
 
 
-# A known, reported difference (issue #12 stays open on it): on an AMD EPYC host (GCC 12,
-# -march=native) the patched build inlines light_tree_node_importance<false> into the default
-# get_left_probability (1993 bytes, frame 184, against the unpatched 645 and 88); the host of the
-# earlier sessions kept the call, as upstream's build does. The source of the default path is
-# upstream's and its pixels are (test_default_renders_bit_identically), but its machine code then
-# is not: the test reports XFAIL naming it, and fails on any other default function that differs.
-KNOWN_INLINING = {"ccl::get_left_probability<false>"}
-
-
 def test_default_traversal_is_upstream_code():
+    """check_default_code.py: every default instantiation of the light tree functions has the
+    unpatched build's size and stack frame (patch 0017 gave them upstream's parameters: with the
+    extended traversal's null-pointer parameters GCC 12 on an AMD EPYC host inlined the node
+    importance into get_left_probability<false>, 1993 bytes against 645)."""
     proc = subprocess.run([sys.executable, str(REPO / "scripts" / "check_default_code.py"),
                            "--build", str(BUILD)], capture_output=True, text=True, timeout=300)
-    if proc.returncode != 0:
-        differing = {line.split()[0] for line in proc.stdout.splitlines()
-                     if line.endswith("<- differs")}
-        assert differing and differing <= KNOWN_INLINING, proc.stdout[-4000:] + proc.stderr[-2000:]
-        pytest.xfail(f"default traversal differs from upstream's machine code in "
-                     f"{', '.join(sorted(differing))} (this host's GCC inlines a callee there)")
+    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
     assert "default traversal: OK" in proc.stdout
