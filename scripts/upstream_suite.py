@@ -35,6 +35,7 @@ from benchmark import suite  # noqa: E402
 from benchmark.tables import write_csv  # noqa: E402
 import upstream_xml  # noqa: E402
 
+
 def _identical(xml: Path, scene: str, seed: int, lines: dict[str, Line], samples: int,
                out: Path) -> bool:
     """Whether both binaries render seed `seed` of the scene bit for bit alike."""
