@@ -11,6 +11,12 @@ light tree symbol, then the other kernel functions whose size differs, and exits
 "default traversal: FAILED") where a default instantiation is not the unpatched code.
 
     python scripts/check_default_code.py [--build build]
+    python scripts/check_default_code.py --objects UNPATCHED.o PATCHED.o
+
+--objects compares two given kernel objects instead, e.g. blender/cycles main's
+`src/kernel/device/cpu/CMakeFiles/cycles_kernel_cpu.dir/kernel_avx2.cpp.o` of a build at
+upstream/BASE and one with the upstream pull requests (whose specialisation is
+`has_spread_lights`).
 """
 from __future__ import annotations
 
@@ -96,8 +102,13 @@ def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(prog="check_default_code.py", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", type=Path, default=Path(__file__).resolve().parents[1] / "build")
+    ap.add_argument("--objects", type=Path, nargs=2, metavar=("UNPATCHED", "PATCHED"),
+                    help="two kernel objects to compare instead of --build's")
     args = ap.parse_args(argv)
-    objects = {kind: args.build / kind / KERNEL_OBJECT for kind in ("unpatched", "patched")}
+    if args.objects:
+        objects = dict(zip(("unpatched", "patched"), args.objects))
+    else:
+        objects = {kind: args.build / kind / KERNEL_OBJECT for kind in ("unpatched", "patched")}
     for kind, obj in objects.items():
         if not obj.is_file():
             print(f"check_default_code: no {kind} kernel object {obj}; run `make build` "

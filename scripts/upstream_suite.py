@@ -15,6 +15,11 @@ seed by seed in alternating order:
 - a scene with one gets the PRs' equal-time efficiency against main, 1 / (relMSE × CPU time),
   paired over seeds, relMSE against a reference of main at --reference-samples (all threads).
   CPU time is the process's, scene load included (main's standalone prints no render time).
+  For such a scene it also writes <scene>-equal-time.png: seed 1 of main at --samples beside
+  seed 1 of main + PRs at the samples of the same CPU time (the mean times of the runs), with
+  their relMSE maps, and counts the pixels Cycles' render tests would call changed between the
+  two builds at the same seed and samples (`compare.render_test_fraction()`: sRGB differing by
+  more than 0.016; `render_report.py` fails a test above 1 %).
 It prints and writes table.md / table.csv (results/upstream_suite/<UTC date>/ by default).
 Exit status 1 if a scene without spread light is not bit-identical.
 """
@@ -27,13 +32,15 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from light_tree_ab import compare, runner  # noqa: E402
+from light_tree_ab import compare, figures, runner  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 from benchmark import BenchError, parser  # noqa: E402
 from benchmark.paired import Line, MODES, check_scenes, run_lines  # noqa: E402
 from benchmark import suite  # noqa: E402
 from benchmark.tables import write_csv  # noqa: E402
 import upstream_xml  # noqa: E402
+
+import numpy as np  # noqa: E402
 
 
 def _identical(xml: Path, scene: str, seed: int, lines: dict[str, Line], samples: int,
@@ -47,6 +54,24 @@ def _identical(xml: Path, scene: str, seed: int, lines: dict[str, Line], samples
         images.append(compare.read_rgb(exr))
         exr.unlink()
     return compare.bit_identical(*images)
+
+
+def _equal_time_picture(xml: Path, scene: str, lines: dict[str, Line], ref: np.ndarray,
+                        samples: int, times: dict[str, float], out: Path) -> tuple[int, Path]:
+    """Seed 1 of both builds at equal CPU time: main at `samples` (the runs' own EXR) and main +
+    PRs at the samples its mean time per render buys. Returns those samples and the PNG."""
+    pr_samples = max(1, round(samples * times["main"] / times["main + PRs"]))
+    base_img = compare.read_rgb(out / f"{scene}-full-main-0.exr")
+    pr_exr = out / f"{scene}-equal-time-main_PRs.exr"
+    runner.render(runner.RenderJob(xml, pr_exr, pr_samples, 1, binary=lines["main + PRs"].binary,
+                                   threads=1, extra_integrator=MODES["full"]))
+    pr_img = compare.read_rgb(pr_exr)
+    png = figures.side_by_side(
+        out / f"{scene}-equal-time.png",
+        [(f"main, {samples} spp", base_img),
+         (f"main + PRs, {pr_samples} spp (equal CPU time)", pr_img)],
+        reference=ref, title=f"{scene}: seed 1, full paths, clamping off")
+    return pr_samples, png
 
 
 def main(argv: list[str]) -> int:
@@ -75,7 +100,8 @@ def main(argv: list[str]) -> int:
 
     lines = {"main": Line({}, {}, base), "main + PRs": Line({}, {}, pr)}
     cells = ["scene", "spread light", "seeds bit-identical", "relMSE main", "relMSE main + PRs",
-             "CPU s main", "CPU s main + PRs", "efficiency PRs / main"]
+             "CPU s main", "CPU s main + PRs", "efficiency PRs / main",
+             "render-test pixels changed", "equal-time picture"]
     md = ["| " + " | ".join(cells) + " |", "|" + "---|" * len(cells)]
     rows, failures = [], 0
     for token in tokens:
@@ -95,20 +121,27 @@ def main(argv: list[str]) -> int:
             ratio = compare.paired_ratio_ci(eff["main + PRs"], eff["main"])
             rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
             t = {k: sum(r.times) / len(r.times) for k, r in runs.items()}
+            ref = compare.read_rgb(ref_path)
+            changed = compare.render_test_fraction(
+                compare.read_rgb(out / f"{sc.name}-full-main-0.exr"),
+                compare.read_rgb(out / f"{sc.name}-full-main + PRs-0.exr"))
+            pr_samples, png = _equal_time_picture(xml, sc.name, lines, ref, args.samples, t, out)
             row.update(relmse_main=rel["main"][0], relmse_pr=rel["main + PRs"][0],
                        cpu_main=t["main"], cpu_pr=t["main + PRs"], ratio=ratio[0],
-                       ratio_ci=ratio[1])
+                       ratio_ci=ratio[1], render_test_changed=changed,
+                       equal_time_samples=pr_samples)
             text = ["yes", "—", f"{rel['main'][0]:.4f} ± {rel['main'][1]:.4f}",
                     f"{rel['main + PRs'][0]:.4f} ± {rel['main + PRs'][1]:.4f}",
                     f"{t['main']:.2f}", f"{t['main + PRs']:.2f}",
-                    f"{ratio[0]:.2f} ± {ratio[1]:.2f}"]
+                    f"{ratio[0]:.2f} ± {ratio[1]:.2f}", f"{100 * changed:.1f} %",
+                    f"{png.name} ({args.samples} / {pr_samples} spp)"]
         else:
             same = sum(_identical(xml, sc.name, seed, lines, args.samples, out)
                        for seed in range(1, args.seeds + 1))
             failures += same != args.seeds
             row.update(identical=same, seeds=args.seeds)
             text = ["no", f"{same} of {args.seeds}" + ("" if same == args.seeds else " **no**"),
-                    "", "", "", "", ""]
+                    "", "", "", "", "", "", ""]
         rows.append(row)
         md.append("| " + " | ".join([sc.name, *text]) + " |")
         print(md[-1], flush=True)
@@ -119,7 +152,8 @@ def main(argv: list[str]) -> int:
     write_text_atomic(out / "table.md", header + "\n".join(md) + "\n")
     write_csv(out / "table.csv", rows, fields=["scene", "spread", "identical", "seeds",
                                                "relmse_main", "relmse_pr", "cpu_main",
-                                               "cpu_pr", "ratio", "ratio_ci"])
+                                               "cpu_pr", "ratio", "ratio_ci",
+                                               "render_test_changed", "equal_time_samples"])
     return 1 if failures else 0
 
 

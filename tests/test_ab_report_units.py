@@ -205,3 +205,20 @@ def test_no_variant_no_crop(tmp_path, fake_run):
     result, *_ = fake_run
     result.variants = result.variants[:1]
     assert report.crop_window(result, compare.read_rgb(result.reference)) is None
+
+
+def test_render_test_fraction_counts_pixels_off_by_more_than_the_threshold():
+    """render_report.py's measure: display values (sRGB, clamped) differing by more than 0.016
+    in some channel. 0.016 is about 4 steps of 255."""
+    a = np.full((10, 10, 3), 0.18, dtype=np.float32)
+    b = a.copy()
+    assert compare.render_test_fraction(a, b) == 0.0
+    # One step of 8 bit (0.0039) is below the threshold; a channel moved by 0.1 is above it.
+    b[0, 0, 0] = 0.1801
+    b[1, :, 2] = 0.28
+    # Above 1 clamps: no difference on the display.
+    a[2, 0] = 5.0
+    b[2, 0] = 9.0
+    assert compare.render_test_fraction(a, b) == pytest.approx(10 / 100)
+    with pytest.raises(ValueError, match="sizes differ"):
+        compare.render_test_fraction(a, b[:5])

@@ -123,12 +123,32 @@ def unformatted(f: FileDiff) -> list[str]:
                  not l[1:].lstrip().startswith("#")]
         if not added:
             continue
-        code = "\n".join(l[1:] for l in new) + "\n"
-        out = _clang_format(code, [(i, i) for i in added], f.path)
-        if out != code:
+        if not (_hunk_is_formatted(new, added, f.path) or
+                _hunk_is_formatted(*_from_statement_start(new, added), f.path)):
             first = next(l for l in new if l[0] == "+")
             bad.append(f"{f.path}: hunk at '{first[1:].strip()[:60]}' is not clang-formatted")
     return bad
+
+
+def _hunk_is_formatted(new: list[str], added: list[int], name: str) -> bool:
+    code = "\n".join(l[1:] for l in new) + "\n"
+    return _clang_format(code, [(i, i) for i in added], name) == code
+
+
+def _from_statement_start(new: list[str], added: list[int]) -> tuple[list[str], list[int]]:
+    """A hunk whose context starts inside a statement (the last arguments of a call) makes
+    clang-format align the added lines after it. Drop the leading context through the first
+    line that ends a statement, and open a block at the indentation the rest starts at, so
+    that clang-format sees the added lines where a statement begins."""
+    first_added = added[0] - 1
+    ends = [i for i, l in enumerate(new[:first_added]) if l[1:].rstrip().endswith((";", "{", "}"))]
+    if not ends:
+        return new, added
+    rest = new[ends[0] + 1:]
+    indent = len(rest[0][1:]) - len(rest[0][1:].lstrip()) if rest else 0
+    opener = [" " + " " * max(indent - 2, 0) + "{"] if indent >= 2 else []
+    shift = ends[0] + 1 - len(opener)
+    return opener + rest, [i - shift for i in added]
 
 
 @pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
@@ -149,5 +169,13 @@ def test_the_format_check_finds_a_badly_formatted_hunk():
     assert CLANG_FORMAT, "clang-format is missing (scripts/install_deps.sh installs it)"
     good = FileDiff("src/scene/x.cpp", False, [[" void f()", " {", "+  int x = 1;", " }"]])
     bad = FileDiff("src/scene/x.cpp", False, [[" void f()", " {", "+  int  x=1 ;", " }"]])
+    assert unformatted(good) == []
+    assert len(unformatted(bad)) == 1
+    # A hunk whose context starts inside a call's arguments: formatted, and not.
+    tail = ["                     b,", "                     c);"]
+    good = FileDiff("src/scene/x.cpp", False, [[*map(" ".__add__, tail),
+                                                 "+  if (x) {", "+    y *= z;", "+  }", " }"]])
+    bad = FileDiff("src/scene/x.cpp", False, [[*map(" ".__add__, tail),
+                                                "+  if (x) {", "+    y  *=z;", "+  }", " }"]])
     assert unformatted(good) == []
     assert len(unformatted(bad)) == 1

@@ -112,6 +112,16 @@ def to_srgb8(linear: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     return (srgb * 255.0 + 0.5).astype(np.uint8)
 
 
+def render_test_fraction(a: np.ndarray, b: np.ndarray, threshold: float = 0.016) -> float:
+    """The share of pixels that Cycles' render tests count as failed between two linear
+    renders: pixels whose sRGB display value (clamped to [0, 1], `to_srgb8()`) differs by more
+    than `threshold` in some channel. `tests/python/modules/render_report.py` fails a test when
+    this share is above 1 %."""
+    _check_shapes(a, b)
+    diff = np.abs(to_srgb8(a).astype(np.int16) - to_srgb8(b).astype(np.int16)) / 255.0
+    return float(np.mean(np.max(diff, axis=-1) > threshold))
+
+
 def _check_shapes(x: np.ndarray, ref: np.ndarray) -> None:
     if x.shape != ref.shape:
         raise ValueError(f"image sizes differ: {x.shape} vs reference {ref.shape}")
