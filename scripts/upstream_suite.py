@@ -114,14 +114,14 @@ def main(argv: list[str]) -> int:
             ref_path = out / f"{sc.name}-reference.exr"
             runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
                                            binary=base, extra_integrator=MODES["full"]))
-            runs = run_lines(xml, sc.name, "full", lines, compare.read_rgb(ref_path),
+            ref = compare.read_rgb(ref_path)
+            runs = run_lines(xml, sc.name, "full", lines, ref,
                              args.seeds, args.samples, out, threads=1,
                              clock=lambda res: res.cpu_time)
             eff = {k: r.efficiencies() for k, r in runs.items()}
             ratio = compare.paired_ratio_ci(eff["main + PRs"], eff["main"])
             rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
             t = {k: sum(r.times) / len(r.times) for k, r in runs.items()}
-            ref = compare.read_rgb(ref_path)
             changed = compare.render_test_fraction(
                 compare.read_rgb(out / f"{sc.name}-full-main-0.exr"),
                 compare.read_rgb(out / f"{sc.name}-full-main + PRs-0.exr"))
