@@ -35,7 +35,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from light_tree_ab import compare, figures, runner  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 from benchmark import BenchError, parser  # noqa: E402
-from benchmark.paired import Line, MODES, check_scenes, run_lines  # noqa: E402
+from benchmark.paired import Line, MODES, check_scenes, kept_exr, run_lines  # noqa: E402
 from benchmark import suite  # noqa: E402
 from benchmark.tables import write_csv  # noqa: E402
 import upstream_xml  # noqa: E402
@@ -57,11 +57,11 @@ def _identical(xml: Path, scene: str, seed: int, lines: dict[str, Line], samples
 
 
 def _equal_time_picture(xml: Path, scene: str, lines: dict[str, Line], ref: np.ndarray,
-                        samples: int, times: dict[str, float], out: Path) -> tuple[int, Path]:
-    """Seed 1 of both builds at equal CPU time: main at `samples` (the runs' own EXR) and main +
-    PRs at the samples its mean time per render buys. Returns those samples and the PNG."""
+                        base_img: np.ndarray, samples: int, times: dict[str, float],
+                        out: Path) -> tuple[int, Path]:
+    """Seed 1 of both builds at equal CPU time: main at `samples` (`base_img`, the runs' own) and
+    main + PRs at the samples its mean time per render buys. Returns those samples and the PNG."""
     pr_samples = max(1, round(samples * times["main"] / times["main + PRs"]))
-    base_img = compare.read_rgb(out / f"{scene}-full-main-0.exr")
     pr_exr = out / f"{scene}-equal-time-main_PRs.exr"
     runner.render(runner.RenderJob(xml, pr_exr, pr_samples, 1, binary=lines["main + PRs"].binary,
                                    threads=1, extra_integrator=MODES["full"]))
@@ -122,10 +122,10 @@ def main(argv: list[str]) -> int:
             ratio = compare.paired_ratio_ci(eff["main + PRs"], eff["main"])
             rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
             t = {k: sum(r.times) / len(r.times) for k, r in runs.items()}
-            changed = compare.render_test_fraction(
-                compare.read_rgb(out / f"{sc.name}-full-main-0.exr"),
-                compare.read_rgb(out / f"{sc.name}-full-main + PRs-0.exr"))
-            pr_samples, png = _equal_time_picture(xml, sc.name, lines, ref, args.samples, t, out)
+            seed1 = {k: compare.read_rgb(kept_exr(out, sc.name, "full", k)) for k in lines}
+            changed = compare.render_test_fraction(seed1["main"], seed1["main + PRs"])
+            pr_samples, png = _equal_time_picture(xml, sc.name, lines, ref, seed1["main"],
+                                                  args.samples, t, out)
             row.update(relmse_main=rel["main"][0], relmse_pr=rel["main + PRs"][0],
                        cpu_main=t["main"], cpu_pr=t["main + PRs"], ratio=ratio[0],
                        ratio_ci=ratio[1], render_test_changed=changed,

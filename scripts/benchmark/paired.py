@@ -101,13 +101,20 @@ def regions_worse(cand: list[np.ndarray], base: list[np.ndarray]) -> np.ndarray:
     return diff.mean(axis=0) > half
 
 
+def kept_exr(out: Path, scene: str, mode: str, name: str, seed: int = 0) -> Path:
+    """The EXR run_lines() renders a line's seed index `seed` to in `out`; it keeps index 0
+    (seed 1) and deletes the others."""
+    return out / f"{scene}-{mode}-{name}-{seed}.exr"
+
+
 def run_lines(xml: Path, scene: str, mode: str, lines: dict[str, Line], ref: np.ndarray,
               seeds: int, samples: int, out: Path, skip=None, threads: int = 0,
               clock=lambda result: result.render_time) -> dict[str, Runs]:
     """Render every line at `samples` for seeds 1..`seeds`, the order reversed on odd seeds,
-    with `threads` render threads (0: all cores). Keeps seed 1's EXR of each line in `out`. `skip(name, error)`: called when a line's render
-    fails with a RenderError; it returns True to drop that line (e.g. the oracle over its
-    emitter limit) or False to re-raise. `clock(RenderResult)`: a render's time (default: the
+    with `threads` render threads (0: all cores). Keeps seed 1's EXR of each line in `out`
+    (kept_exr()). `skip(name, error)`: called when a line's render fails with a RenderError; it
+    returns True to drop that line (e.g. the oracle over its emitter limit) or False to
+    re-raise. `clock(RenderResult)`: a render's time (default: the
     render time the patched binary prints)."""
     runs = {name: Runs() for name in lines}
     dropped: set[str] = set()
@@ -117,7 +124,7 @@ def run_lines(xml: Path, scene: str, mode: str, lines: dict[str, Line], ref: np.
             if name in dropped:
                 continue
             line = lines[name]
-            exr = out / f"{scene}-{mode}-{name}-{seed}.exr"
+            exr = kept_exr(out, scene, mode, name, seed)
             try:
                 res = runner.render(runner.RenderJob(
                     xml, exr, samples, seed + 1, line.sockets, binary=line.binary,
