@@ -3,36 +3,43 @@
 pull requests of upstream/, the renders issue 13 asks of `upstream_build.sh`'s builds.
 
     python scripts/upstream_suite.py --base BASE_CYCLES --pr PR_CYCLES [--scenes a.blend,...]
-        [--seeds 4] [--samples 16] [--reference-samples 1024] [--out DIR]
+        [--changes KIND,...] [--names BASE,PR] [--seeds 4] [--samples 16]
+        [--reference-samples 1024] [--out DIR]
 
 BASE_CYCLES / PR_CYCLES: what `scripts/upstream_build.sh` printed for a checkout at
-upstream/BASE and for one with `scripts/upstream_apply.sh` applied. Each scene is exported
-through the add-on (the benchmark suite's export, 4.3.2 XML) and rewritten in main's syntax
-(`scripts/upstream_xml.py`), then rendered in full-path mode with clamping off, one thread,
-seed by seed in alternating order:
-- a scene without a spread-limited area light (the export's `area_spread` kind) must render
-  bit-identical pixels with and without the PRs (PR 02 changes only such lights' energy);
-- a scene with one gets the PRs' equal-time efficiency against main, 1 / (relMSE × CPU time),
-  paired over seeds, relMSE against a reference of main at --reference-samples (all threads).
+upstream/BASE and for one with `scripts/upstream_apply.sh` applied (or for two checkouts a pull
+request apart: --names labels them, default "main,main + PRs"). Each scene, a .blend exported
+through the add-on (the benchmark suite's export, 4.3.2 XML) or a built-in scene, is rewritten in
+main's syntax (`scripts/upstream_xml.py`), then rendered in full-path mode with clamping off,
+one thread, seed by seed in alternating order:
+- a scene with none of the light kinds of --changes (the kinds the PRs change, default
+  area_spread: PR 02's spread-limited area lights; background and sky_sun: PR 03's sky models
+  without a disc and PR 04's world, its strength counted once and its sky texture's Sun disc)
+  must render bit-identical pixels with and without the PRs;
+- a scene with one of them is measured where seed 1 renders differently (else it is reported
+  bit-identical as above, but not required to be): the PRs' equal-time efficiency against the
+  base, 1 / (relMSE × CPU time), paired over seeds, relMSE against a reference of the base at
+  --reference-samples (all threads).
   CPU time is the process's, scene load included (main's standalone prints no render time).
-  For such a scene it also writes <scene>-equal-time.png: seed 1 of main at --samples beside
-  seed 1 of main + PRs at the samples of the same CPU time (the mean times of the runs), with
+  For such a scene it also writes <scene>-equal-time.png: seed 1 of the base at --samples beside
+  seed 1 of the PRs at the samples of the same CPU time (the mean times of the runs), with
   their relMSE maps, and counts the pixels Cycles' render tests would call changed between the
   two builds at the same seed and samples (`compare.render_test_fraction()`: sRGB differing by
   more than 0.016; `render_report.py` fails a test above 1 %).
 It prints and writes table.md / table.csv (results/upstream_suite/<UTC date>/ by default).
-Exit status 1 if a scene without spread light is not bit-identical.
+Exit status 1 if a scene without the kinds of --changes is not bit-identical.
 """
 from __future__ import annotations
 
 import sys
+import xml.etree.ElementTree as ET
 from datetime import datetime, timezone
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from light_tree_ab import compare, figures, runner  # noqa: E402
+from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 from benchmark import BenchError, parser  # noqa: E402
 from benchmark.paired import Line, MODES, check_scenes, kept_exr, run_lines  # noqa: E402
@@ -48,7 +55,7 @@ def _identical(xml: Path, scene: str, seed: int, lines: dict[str, Line], samples
     """Whether both binaries render seed `seed` of the scene bit for bit alike."""
     images = []
     for name, line in lines.items():
-        exr = out / f"{scene}-{name.replace(' ', '').replace('+', '_')}-{seed}.exr"
+        exr = out / f"{scene}-{_file_label(name)}-{seed}.exr"
         runner.render(runner.RenderJob(xml, exr, samples, seed, binary=line.binary, threads=1,
                                        extra_integrator=MODES["full"]))
         images.append(compare.read_rgb(exr))
@@ -59,19 +66,34 @@ def _identical(xml: Path, scene: str, seed: int, lines: dict[str, Line], samples
 def _equal_time_picture(xml: Path, scene: str, lines: dict[str, Line], ref: np.ndarray,
                         base_img: np.ndarray, samples: int, times: dict[str, float],
                         out: Path) -> tuple[int, Path]:
-    """Seed 1 of both builds at equal CPU time: main at `samples` (`base_img`, the runs' own) and
-    main + PRs at the samples its mean time per render buys. Returns those samples and the PNG."""
-    pr_samples = max(1, round(samples * times["main"] / times["main + PRs"]))
-    pr_exr = out / f"{scene}-equal-time-main_PRs.exr"
-    runner.render(runner.RenderJob(xml, pr_exr, pr_samples, 1, binary=lines["main + PRs"].binary,
+    """Seed 1 of both builds at equal CPU time: the base at `samples` (`base_img`, the runs' own)
+    and the PRs at the samples their mean time per render buys. Returns those samples and the
+    PNG. `lines` is ordered base, PRs."""
+    (base_name, _), (pr_name, pr_line) = lines.items()
+    pr_samples = max(1, round(samples * times[base_name] / times[pr_name]))
+    pr_exr = out / f"{scene}-equal-time-{_file_label(pr_name)}.exr"
+    runner.render(runner.RenderJob(xml, pr_exr, pr_samples, 1, binary=pr_line.binary,
                                    threads=1, extra_integrator=MODES["full"]))
     pr_img = compare.read_rgb(pr_exr)
     png = figures.side_by_side(
         out / f"{scene}-equal-time.png",
-        [(f"main, {samples} spp", base_img),
-         (f"main + PRs, {pr_samples} spp (equal CPU time)", pr_img)],
+        [(f"{base_name}, {samples} spp", base_img),
+         (f"{pr_name}, {pr_samples} spp (equal CPU time)", pr_img)],
         reference=ref, title=f"{scene}: seed 1, full paths, clamping off")
     return pr_samples, png
+
+
+def _with_map_resolution(text: str, resolution: int) -> str:
+    """The scene with its world light's importance map at `resolution` (main's XML)."""
+    root = ET.fromstring(text)
+    for light in root.iter("light"):
+        if light.get("light_type") == "background":
+            light.set("map_resolution", str(resolution))
+    return ET.tostring(root, encoding="unicode")
+
+
+def _file_label(name: str) -> str:
+    return name.replace(" ", "").replace("+", "_")
 
 
 def main(argv: list[str]) -> int:
@@ -80,6 +102,12 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--base", type=Path, required=True, help="main's cycles at upstream/BASE")
     ap.add_argument("--pr", type=Path, required=True, help="main's cycles with the PRs")
     ap.add_argument("--scenes", default=",".join(blends))
+    ap.add_argument("--changes", default="area_spread,background,sky_sun",
+                    help="light kinds the PRs change (scenes with none must be bit-identical)")
+    ap.add_argument("--names", default="main,main + PRs", help="labels of --base and --pr")
+    ap.add_argument("--map-resolution", type=int, default=None,
+                    help="the world light's map_resolution for every scene (0: automatic, "
+                         "Blender's default 1024); default: the scene's own")
     ap.add_argument("--seeds", type=int, default=4)
     ap.add_argument("--samples", type=int, default=16)
     ap.add_argument("--reference-samples", type=int, default=1024)
@@ -89,8 +117,18 @@ def main(argv: list[str]) -> int:
     args = ap.parse_args(argv)
     tokens = args.scenes.split(",")
     check_scenes(tokens)
-    if not all(t.endswith(".blend") for t in tokens):
-        raise BenchError("--scenes takes .blend files (the suite's exports), not built-in scenes")
+    changes = frozenset(args.changes.split(","))
+    unknown = sorted(changes - set(variants.ALL_KINDS))
+    if unknown:
+        raise BenchError(f"--changes: unknown light kind '{unknown[0]}'; allowed: "
+                         f"{', '.join(variants.ALL_KINDS)}")
+    names = args.names.split(",")
+    if len(names) != 2 or len(set(names)) != 2 or not all(n.strip() for n in names):
+        raise BenchError(f"--names takes two different labels separated by a comma, not "
+                         f"'{args.names}'")
+    if args.map_resolution is not None and args.map_resolution < 0:
+        raise BenchError(f"--map-resolution must be 0 (automatic) or a positive number of "
+                         f"pixels, not {args.map_resolution}")
     if args.seeds < 2:
         raise BenchError("--seeds must be at least 2 (confidence intervals)")
     base, pr = runner.check_binary(args.base), runner.check_binary(args.pr)
@@ -98,19 +136,24 @@ def main(argv: list[str]) -> int:
                        datetime.now(timezone.utc).strftime("%Y-%m-%d"))
     out.mkdir(parents=True, exist_ok=True)
 
-    lines = {"main": Line({}, {}, base), "main + PRs": Line({}, {}, pr)}
-    cells = ["scene", "spread light", "seeds bit-identical", "relMSE main", "relMSE main + PRs",
-             "CPU s main", "CPU s main + PRs", "efficiency PRs / main",
-             "render-test pixels changed", "equal-time picture"]
+    base_name, pr_name = names
+    lines = {base_name: Line({}, {}, base), pr_name: Line({}, {}, pr)}
+    cells = ["scene", "kinds changed", "seeds bit-identical", f"relMSE {base_name}",
+             f"relMSE {pr_name}", f"CPU s {base_name}", f"CPU s {pr_name}",
+             "efficiency ratio", "render-test pixels changed", "equal-time picture"]
     md = ["| " + " | ".join(cells) + " |", "|" + "---|" * len(cells)]
     rows, failures = [], 0
     for token in tokens:
         sc = suite.prepare_scene(token, out / "scenes", args.width, args.height)
-        xml = sc.xml.with_name("scene-main.xml")
-        write_text_atomic(xml, upstream_xml.convert(sc.xml.read_text(), str(sc.xml)))
-        spread = "area_spread" in sc.kinds
-        row = {"scene": sc.name, "spread": spread}
-        if spread:
+        xml = sc.xml.with_name(f"{Path(sc.xml).stem}-main.xml")
+        text = upstream_xml.convert(sc.xml.read_text(), str(sc.xml))
+        if args.map_resolution is not None:
+            text = _with_map_resolution(text, args.map_resolution)
+        write_text_atomic(xml, text)
+        changed_kinds = sorted(sc.kinds & changes)
+        row = {"scene": sc.name, "kinds_changed": " ".join(changed_kinds)}
+        kinds_text = ", ".join(changed_kinds) or "none"
+        if changed_kinds and not _identical(xml, sc.name, 1, lines, args.samples, out):
             ref_path = out / f"{sc.name}-reference.exr"
             runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
                                            binary=base, extra_integrator=MODES["full"]))
@@ -119,38 +162,39 @@ def main(argv: list[str]) -> int:
                              args.seeds, args.samples, out, threads=1,
                              clock=lambda res: res.cpu_time)
             eff = {k: r.efficiencies() for k, r in runs.items()}
-            ratio = compare.paired_ratio_ci(eff["main + PRs"], eff["main"])
+            ratio = compare.paired_ratio_ci(eff[pr_name], eff[base_name])
             rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
             t = {k: sum(r.times) / len(r.times) for k, r in runs.items()}
             seed1 = {k: compare.read_rgb(kept_exr(out, sc.name, "full", k)) for k in lines}
-            changed = compare.render_test_fraction(seed1["main"], seed1["main + PRs"])
-            pr_samples, png = _equal_time_picture(xml, sc.name, lines, ref, seed1["main"],
+            changed = compare.render_test_fraction(seed1[base_name], seed1[pr_name])
+            pr_samples, png = _equal_time_picture(xml, sc.name, lines, ref, seed1[base_name],
                                                   args.samples, t, out)
-            row.update(relmse_main=rel["main"][0], relmse_pr=rel["main + PRs"][0],
-                       cpu_main=t["main"], cpu_pr=t["main + PRs"], ratio=ratio[0],
+            row.update(relmse_main=rel[base_name][0], relmse_pr=rel[pr_name][0],
+                       cpu_main=t[base_name], cpu_pr=t[pr_name], ratio=ratio[0],
                        ratio_ci=ratio[1], render_test_changed=changed,
                        equal_time_samples=pr_samples)
-            text = ["yes", "—", f"{rel['main'][0]:.4f} ± {rel['main'][1]:.4f}",
-                    f"{rel['main + PRs'][0]:.4f} ± {rel['main + PRs'][1]:.4f}",
-                    f"{t['main']:.2f}", f"{t['main + PRs']:.2f}",
+            text = [kinds_text, "—", f"{rel[base_name][0]:.4f} ± {rel[base_name][1]:.4f}",
+                    f"{rel[pr_name][0]:.4f} ± {rel[pr_name][1]:.4f}",
+                    f"{t[base_name]:.2f}", f"{t[pr_name]:.2f}",
                     f"{ratio[0]:.2f} ± {ratio[1]:.2f}", f"{100 * changed:.1f} %",
                     f"{png.name} ({args.samples} / {pr_samples} spp)"]
         else:
             same = sum(_identical(xml, sc.name, seed, lines, args.samples, out)
                        for seed in range(1, args.seeds + 1))
-            failures += same != args.seeds
+            if not changed_kinds:
+                failures += same != args.seeds
             row.update(identical=same, seeds=args.seeds)
-            text = ["no", f"{same} of {args.seeds}" + ("" if same == args.seeds else " **no**"),
-                    "", "", "", "", "", "", ""]
+            flag = "" if same == args.seeds or changed_kinds else " **no**"
+            text = [kinds_text, f"{same} of {args.seeds}{flag}", "", "", "", "", "", "", ""]
         rows.append(row)
         md.append("| " + " | ".join([sc.name, *text]) + " |")
         print(md[-1], flush=True)
     header = (f"{args.seeds} seeds, {args.samples} spp, {args.width}x{args.height}, full "
               f"paths, clamping off, one render thread, CPU time of the process; reference "
-              f"{args.reference_samples} spp of main; ± is a 95 % interval over seeds (paired "
-              f"for the ratio).\n\n")
+              f"{args.reference_samples} spp of {base_name}; ± is a 95 % interval over seeds "
+              f"(paired for the ratio).\n\n")
     write_text_atomic(out / "table.md", header + "\n".join(md) + "\n")
-    write_csv(out / "table.csv", rows, fields=["scene", "spread", "identical", "seeds",
+    write_csv(out / "table.csv", rows, fields=["scene", "kinds_changed", "identical", "seeds",
                                                "relmse_main", "relmse_pr", "cpu_main",
                                                "cpu_pr", "ratio", "ratio_ci",
                                                "render_test_changed", "equal_time_samples"])

@@ -123,8 +123,7 @@ def unformatted(f: FileDiff) -> list[str]:
                  not l[1:].lstrip().startswith("#")]
         if not added:
             continue
-        if not (_hunk_is_formatted(new, added, f.path) or
-                _hunk_is_formatted(*_from_statement_start(new, added), f.path)):
+        if not any(_hunk_is_formatted(*start, f.path) for start in _starts(new, added)):
             first = next(l for l in new if l[0] == "+")
             bad.append(f"{f.path}: hunk at '{first[1:].strip()[:60]}' is not clang-formatted")
     return bad
@@ -132,23 +131,29 @@ def unformatted(f: FileDiff) -> list[str]:
 
 def _hunk_is_formatted(new: list[str], added: list[int], name: str) -> bool:
     code = "\n".join(l[1:] for l in new) + "\n"
-    return _clang_format(code, [(i, i) for i in added], name) == code
+    # clang-format drops blank lines at the end of a file, which a hunk's context may end with.
+    return _clang_format(code, [(i, i) for i in added], name).rstrip("\n") == code.rstrip("\n")
 
 
-def _from_statement_start(new: list[str], added: list[int]) -> tuple[list[str], list[int]]:
-    """A hunk whose context starts inside a statement (the last arguments of a call) makes
-    clang-format align the added lines after it. Drop the leading context through the first
-    line that ends a statement, and open a block at the indentation the rest starts at, so
-    that clang-format sees the added lines where a statement begins."""
+def _starts(new: list[str], added: list[int]):
+    """The hunk as it is, then from each place before its first added line where a statement,
+    a block or a comment ends. A hunk's context may start inside a call's arguments (clang-format
+    would align the added lines after them) or inside a comment: the added lines are formatted
+    where the code around them starts, if at one of these places they are left as they are.
+    From such a place, a block is opened at the indentation the rest starts at, so that
+    clang-format indents it as it is indented in the file."""
+    yield new, added
     first_added = added[0] - 1
-    ends = [i for i, l in enumerate(new[:first_added]) if l[1:].rstrip().endswith((";", "{", "}"))]
-    if not ends:
-        return new, added
-    rest = new[ends[0] + 1:]
-    indent = len(rest[0][1:]) - len(rest[0][1:].lstrip()) if rest else 0
-    opener = [" " + " " * max(indent - 2, 0) + "{"] if indent >= 2 else []
-    shift = ends[0] + 1 - len(opener)
-    return opener + rest, [i - shift for i in added]
+    for end, line in enumerate(new[:first_added]):
+        if not line[1:].rstrip().endswith((";", "{", "}", "*/")):
+            continue
+        rest = new[end + 1:]
+        # The indentation of the first line with code: a blank line after the statement has none.
+        code = next((l[1:] for l in rest if l[1:].strip()), "")
+        indent = len(code) - len(code.lstrip())
+        opener = [" " + " " * max(indent - 2, 0) + "{"] if indent >= 2 else []
+        shift = end + 1 - len(opener)
+        yield opener + rest, [i - shift for i in added]
 
 
 @pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
@@ -177,5 +182,21 @@ def test_the_format_check_finds_a_badly_formatted_hunk():
                                                  "+  if (x) {", "+    y *= z;", "+  }", " }"]])
     bad = FileDiff("src/scene/x.cpp", False, [[*map(" ".__add__, tail),
                                                 "+  if (x) {", "+    y  *=z;", "+  }", " }"]])
+    assert unformatted(good) == []
+    assert len(unformatted(bad)) == 1
+    # A hunk whose context closes an inner block, leaves a blank line before the change and
+    # ends with a blank line.
+    head = ["      y *= 2.0f; /* why */", "    }", ""]
+    good = FileDiff("src/scene/x.cpp", False, [[*map(" ".__add__, head),
+                                                 "+    if (x && !z) {", "       y *= z;", "     }",
+                                                 " "]])
+    bad = FileDiff("src/scene/x.cpp", False, [[*map(" ".__add__, head),
+                                                "+    if (x&&!z) {", "       y *= z;", "     }",
+                                                " "]])
+    assert unformatted(good) == []
+    assert len(unformatted(bad)) == 1
+    # A hunk whose context starts inside a comment.
+    good = FileDiff("src/scene/x.cpp", False, [[" *", " * License. */", " ", "+/* A. */", " "]])
+    bad = FileDiff("src/scene/x.cpp", False, [[" *", " * License. */", " ", "+ /* A. */", " "]])
     assert unformatted(good) == []
     assert len(unformatted(bad)) == 1
