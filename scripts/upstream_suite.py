@@ -3,8 +3,8 @@
 pull requests of upstream/, the renders issue 13 asks of `upstream_build.sh`'s builds.
 
     python scripts/upstream_suite.py --base BASE_CYCLES --pr PR_CYCLES [--scenes a.blend,...]
-        [--changes KIND,...] [--names BASE,PR] [--seeds 4] [--samples 16]
-        [--reference-samples 1024] [--out DIR]
+        [--changes KIND,...] [--names BASE,PR] [--map-resolution N] [--seeds 4]
+        [--samples 16] [--reference-samples 1024] [--out DIR]
 
 BASE_CYCLES / PR_CYCLES: what `scripts/upstream_build.sh` printed for a checkout at
 upstream/BASE and for one with `scripts/upstream_apply.sh` applied (or for two checkouts a pull
