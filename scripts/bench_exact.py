@@ -18,7 +18,6 @@ worse than both the base and tree off.
 """
 from __future__ import annotations
 
-import csv
 import sys
 from datetime import datetime, timezone
 from pathlib import Path
@@ -30,24 +29,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # benchmark/, scenes/
 
 from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from scenes import builtin_scenes  # noqa: E402
-from benchmark import BenchError, parser  # noqa: E402
-from benchmark.paired import (Line, check_modes, check_scenes, reference,  # noqa: E402
-                              regions_worse, run_lines, scene_xml)
+from benchmark import BenchError, parser, run_cli  # noqa: E402
+from benchmark.paired import (Line, add_arguments, check_modes, check_scenes,  # noqa: E402
+                              reference, regions_worse, run_lines, scene_xml)
+from benchmark.tables import write_rows_csv  # noqa: E402
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
 def main(argv: list[str]) -> int:
     ap = parser("bench_exact.py", __doc__)   # bad input: a BenchError, one line
     ap.add_argument("--scenes", default=",".join(sorted(builtin_scenes.SCENES)))
-    ap.add_argument("--modes", default="direct,full")
-    ap.add_argument("--seeds", type=int, default=8)
-    ap.add_argument("--samples", type=int, default=16)
-    ap.add_argument("--reference-samples", type=int, default=2048)
-    ap.add_argument("--width", type=int, default=160)
-    ap.add_argument("--height", type=int, default=128)
-    ap.add_argument("--out", type=Path, default=None)
-    ap.add_argument("--cache", type=Path, default=runner.REPO_ROOT / "results" / "references",
-                    help="reference cache folder")
+    add_arguments(ap, reference_samples=2048)
     ap.add_argument("--socket", default="light_tree_energy", choices=sorted(variants.SOCKETS))
     ap.add_argument("--values", default="scaled,exact",
                     help="BASE,CANDIDATE: the ratios are candidate against base")
@@ -131,23 +123,15 @@ def main(argv: list[str]) -> int:
               f"favours its first line; {off}: {TREE_OFF.description}\n\n")
     table = header + "\n".join(lines) + "\n"
     write_text_atomic(out / "table.md", table)
-    with open(out / "table.csv.tmp", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["scene", "mode", f"relmse_{b}", "ci", f"relmse_{c}", "ci",
-                    f"relmse_ratio_{b}_over_{c}", "ci", f"time_ratio_{c}_over_{b}", "ci",
-                    f"efficiency_ratio_{c}_over_{b}", "ci", "regions_worse", "regions",
-                    "relmse_tree_off", "ci", f"efficiency_ratio_{b}_over_tree_off", "ci",
-                    f"efficiency_ratio_{c}_over_tree_off", "ci",
-                    f"regions_worse_than_{b}_and_tree_off"])
-        w.writerows(rows)
-    (out / "table.csv.tmp").replace(out / "table.csv")
+    write_rows_csv(out / "table.csv", [
+        "scene", "mode", f"relmse_{b}", "ci", f"relmse_{c}", "ci", f"relmse_ratio_{b}_over_{c}",
+        "ci", f"time_ratio_{c}_over_{b}", "ci", f"efficiency_ratio_{c}_over_{b}", "ci",
+        "regions_worse", "regions", "relmse_tree_off", "ci",
+        f"efficiency_ratio_{b}_over_tree_off", "ci", f"efficiency_ratio_{c}_over_tree_off", "ci",
+        f"regions_worse_than_{b}_and_tree_off"], rows)
     print("\n" + table)
     return 0
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main(sys.argv[1:]))
-    except (BenchError, runner.RenderError, OSError) as e:
-        print(f"bench_exact: error: {e}", file=sys.stderr)
-        sys.exit(1)
+    run_cli("bench_exact", main, sys.argv[1:])

@@ -24,7 +24,6 @@ fractions: narrow enough for a README), and a side-by-side PNG per scene and mod
 """
 from __future__ import annotations
 
-import csv
 import sys
 from datetime import datetime, timezone
 from pathlib import Path
@@ -37,9 +36,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # benchmark/, scenes/
 from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
-from benchmark import BenchError, parser  # noqa: E402
-from benchmark.paired import (Line, check_modes, check_scenes, reference,  # noqa: E402
-                              regions_worse, run_lines, scene_xml)
+from benchmark import BenchError, parser, run_cli  # noqa: E402
+from benchmark.paired import (Line, add_arguments, check_modes, check_scenes,  # noqa: E402
+                              reference, regions_worse, run_lines, scene_xml)
+from benchmark.tables import write_rows_csv  # noqa: E402
 
 DEFAULT_SETTING = ("light_tree_world=irradiance light_tree_energy=exact "
                    "light_tree_single_flat=true")
@@ -70,19 +70,11 @@ def main(argv: list[str]) -> int:
     blends = sorted(str(p) for p in (runner.REPO_ROOT / "blend_files").glob("*.blend"))
     ap.add_argument("--scenes", default=",".join(blends),
                     help="comma-separated .blend files or built-in scenes (default: the suite)")
-    ap.add_argument("--modes", default="direct,full")
-    ap.add_argument("--seeds", type=int, default=8)
-    ap.add_argument("--samples", type=int, default=16)
-    ap.add_argument("--reference-samples", type=int, default=2048)
-    ap.add_argument("--width", type=int, default=160)
-    ap.add_argument("--height", type=int, default=128)
+    add_arguments(ap, reference_samples=2048)
     ap.add_argument("--setting", action="append", default=None,
                     help=f"an assignment of variant sockets (repeatable; default "
                          f"'{DEFAULT_SETTING}')")
     ap.add_argument("--no-oracle", action="store_true", help="leave the oracle line out")
-    ap.add_argument("--out", type=Path, default=None)
-    ap.add_argument("--cache", type=Path, default=runner.REPO_ROOT / "results" / "references",
-                    help="reference cache folder")
     args = ap.parse_args(argv)
     settings = [parse_setting(s) for s in (args.setting or [DEFAULT_SETTING])]
     scenes = args.scenes.split(",")
@@ -178,22 +170,15 @@ def main(argv: list[str]) -> int:
     used = "; ".join(" ".join(f"{k}={v}" for k, v in s.items()) for s in settings)
     write_text_atomic(out / "summary.md", f"Setting: `{used}`. {summary}.\n\n"
                       + "\n".join(short) + "\n")
-    with open(out / "table.csv.tmp", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["scene", "mode", "setting", "relmse_tree", "ci", "relmse_off", "ci",
-                    "relmse_setting", "ci", "relmse_oracle", "ci", "eff_setting_over_tree",
-                    "ci", "eff_setting_over_off", "ci", "better", "eff_setting_over_better",
-                    "ci", "pass", "regions_worse_than_both", "regions", "oracle_fraction_tree",
-                    "ci", "oracle_fraction_off", "ci", "oracle_fraction_setting", "ci"])
-        w.writerows(rows)
-    (out / "table.csv.tmp").replace(out / "table.csv")
+    write_rows_csv(out / "table.csv", [
+        "scene", "mode", "setting", "relmse_tree", "ci", "relmse_off", "ci", "relmse_setting",
+        "ci", "relmse_oracle", "ci", "eff_setting_over_tree", "ci", "eff_setting_over_off", "ci",
+        "better", "eff_setting_over_better", "ci", "pass", "regions_worse_than_both", "regions",
+        "oracle_fraction_tree", "ci", "oracle_fraction_off", "ci", "oracle_fraction_setting",
+        "ci"], rows)
     print("\n" + table)
     return 0
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main(sys.argv[1:]))
-    except (BenchError, runner.RenderError, OSError) as e:
-        print(f"bench_selection: error: {e}", file=sys.stderr)
-        sys.exit(1)
+    run_cli("bench_selection", main, sys.argv[1:])

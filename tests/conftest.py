@@ -28,6 +28,12 @@ def unpatched() -> Path:
 
 
 @pytest.fixture(scope="session")
+def oracle() -> Path:
+    """The measurement build (`light_selection_oracle`, `light_selection_tree_share`)."""
+    return runner.check_binary(BUILD / "oracle" / "bin" / "cycles")
+
+
+@pytest.fixture(scope="session")
 def scene_dir(tmp_path_factory) -> Path:
     """Every built-in scene, small (64×48), written once per session."""
     folder = tmp_path_factory.mktemp("scenes")

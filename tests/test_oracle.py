@@ -7,18 +7,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import BUILD
 from light_tree_ab import compare, runner
 from scenes import builtin_scenes
 from light_tree_ab.export.xml_writer import CyclesXML, light_tfm
 
 ORACLE = {"light_selection_oracle": True}
 DIRECT = {**runner.UNCLAMPED, "max_bounce": 0}
-
-
-@pytest.fixture(scope="module")
-def oracle() -> Path:
-    return runner.check_binary(BUILD / "oracle" / "bin" / "cycles")
 
 
 def _renders(binary, scene, folder, seeds, samples, extra):
@@ -30,15 +24,21 @@ def _renders(binary, scene, folder, seeds, samples, extra):
     return np.stack(out)
 
 
+def _mixture(share: float) -> dict:
+    return {**ORACLE, "light_selection_tree_share": share}
+
+
+@pytest.mark.parametrize("selection", ["oracle", "mixture 0.5"])
 @pytest.mark.parametrize("mode", ["direct", "full"])
-def test_oracle_converges_to_the_same_image(mode, tmp_path, oracle, patched):
+def test_oracle_converges_to_the_same_image(mode, selection, tmp_path, oracle, patched):
     """With bounces the BSDF samples that hit a light are weighed by the probabilities the
-    oracle kept (MIS): a wrong one would bias the image."""
+    oracle (or the tree–flat mixture) kept (MIS): a wrong one would bias the image."""
     scene = builtin_scenes.write_scene("figure1", tmp_path / "scene.xml", 48, 36)
     extra = DIRECT if mode == "direct" else dict(runner.UNCLAMPED)
     (tmp_path / "a").mkdir()
     (tmp_path / "b").mkdir()
-    a = _renders(oracle, scene, tmp_path / "a", 6, 16, {**extra, **ORACLE})
+    chosen = ORACLE if selection == "oracle" else _mixture(0.5)
+    a = _renders(oracle, scene, tmp_path / "a", 6, 16, {**extra, **chosen})
     b = _renders(patched, scene, tmp_path / "b", 6, 16, extra)
     z = compare.block_z_scores(a, b)
     assert np.isfinite(z).all()
@@ -61,6 +61,48 @@ def test_oracle_beats_the_tree_on_narrow_spread_lights(tmp_path, oracle, patched
                                 _renders(binary, scene, folder, 3, 8, extra)])
     # The tree ignores the lights' spread (upstream's energies): several times the oracle's error.
     assert errors["oracle"] < 0.5 * errors["tree"], errors
+
+
+def test_the_mixture_ends_are_the_tree_and_tree_off(tmp_path, oracle, patched):
+    """`light_selection_tree_share` 1 is the tree's selection and 0 the flat distribution's,
+    which differ seven-fold in error on figure1: each end must have its selection's error.
+    At one sample per pixel, because with more the stratified sampler ties each emitter's
+    light samples to the slice of the selection dimension it gets, and the error then depends
+    on the order of the emitters (the flat distribution's is the scene's, the mixture's the
+    tree's): 1.5x on `sun_sky` at 8-16 spp. One sample per pixel and seed is a uniform
+    point, whatever the order."""
+    scene = builtin_scenes.write_scene("figure1", tmp_path / "scene.xml", 48, 36)
+    ref = compare.read_rgb(runner.render(runner.RenderJob(
+        scene, tmp_path / "ref.exr", 1024, 1000, binary=patched,
+        extra_integrator=DIRECT)).output)
+    errors = {}
+    for name, binary, extra in (("tree", patched, DIRECT),
+                                ("off", patched, {**DIRECT, "use_light_tree": False}),
+                                ("share 1", oracle, {**DIRECT, **_mixture(1.0)}),
+                                ("share 0", oracle, {**DIRECT, **_mixture(0.0)})):
+        folder = tmp_path / name.replace(" ", "_")
+        folder.mkdir()
+        errors[name] = np.mean([compare.relmse(img, ref) for img in
+                                _renders(binary, scene, folder, 40, 1, extra)])
+    assert errors["off"] > 3 * errors["tree"], errors   # the two ends are far apart
+    # Each mean is within about 7 % of its expectation (95 %, measured over 24 seeds).
+    assert abs(errors["share 1"] / errors["tree"] - 1) < 0.2, errors
+    assert abs(errors["share 0"] / errors["off"] - 1) < 0.2, errors
+
+
+def test_a_tree_share_needs_the_oracle_and_lies_in_0_1(tmp_path, oracle, patched):
+    scene = builtin_scenes.write_scene("figure1", tmp_path / "scene.xml", 16, 12)
+    for binary in (oracle, patched):
+        with pytest.raises(runner.RenderError,
+                           match="light_selection_tree_share needs light_selection_oracle"):
+            runner.render(runner.RenderJob(scene, tmp_path / "a.exr", 1, 0, binary=binary,
+                                           extra_integrator={"light_selection_tree_share": 0.5}))
+    for bad in (1.5, -0.5):
+        with pytest.raises(runner.RenderError, match=r"must be -1 \(the oracle's estimate\) or "
+                                                     r"in \[0, 1\], not " + str(bad)):
+            runner.render(runner.RenderJob(scene, tmp_path / "b.exr", 1, 0, binary=oracle,
+                                           extra_integrator=_mixture(bad)))
+    assert not (tmp_path / "a.exr").exists() and not (tmp_path / "b.exr").exists()
 
 
 def _points(path: Path, n: int) -> Path:

@@ -13,7 +13,8 @@ from conftest import REPO
 # The command-line scripts with argparse (make_scenes.py prints its first paragraph, a sentence).
 SCRIPTS = ["ab_render.py", "bench.py", "bench_exact.py", "bench_overhead.py",
            "check_default_code.py", "demo.py", "fidelity.py", "gen_cycles_nodes.py",
-           "stress_upstream.py", "upstream_suite.py", "make_scenes.py"]
+           "stress_upstream.py", "upstream_suite.py", "bench_selection.py", "bench_mixture.py",
+           "bench_light_order.py", "make_scenes.py"]
 
 
 def _words(text: str) -> str:

@@ -24,3 +24,16 @@ def parser(prog: str, description: str | None = None):
 
     return Parser(prog=prog, description=description,
                   formatter_class=argparse.RawDescriptionHelpFormatter)
+
+
+def run_cli(prog: str, main, argv: list[str]) -> None:
+    """Run a benchmark script's main(argv) and exit with its status; bad input, a failed render
+    or a file error is one line `PROG: error: ...` and exit 1."""
+    import sys
+
+    from light_tree_ab import runner
+    try:
+        sys.exit(main(argv))
+    except (BenchError, runner.RenderError, OSError) as e:
+        print(f"{prog}: error: {e}", file=sys.stderr)
+        sys.exit(1)

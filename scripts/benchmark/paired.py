@@ -45,6 +45,20 @@ class Runs:
         return [1.0 / (e * t) for e, t in zip(self.errors, self.times)]
 
 
+def add_arguments(ap, reference_samples: int) -> None:
+    """The arguments every equal-sample benchmark takes: modes, seeds, samples, reference
+    samples, size, output folder and reference cache."""
+    ap.add_argument("--modes", default="direct,full")
+    ap.add_argument("--seeds", type=int, default=8)
+    ap.add_argument("--samples", type=int, default=16)
+    ap.add_argument("--reference-samples", type=int, default=reference_samples)
+    ap.add_argument("--width", type=int, default=160)
+    ap.add_argument("--height", type=int, default=128)
+    ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--cache", type=Path, default=runner.REPO_ROOT / "results" / "references",
+                    help="reference cache folder")
+
+
 def check_scenes(tokens: list[str]) -> None:
     for s in tokens:
         if not (s in builtin_scenes.SCENES or (s.endswith(".blend") and Path(s).is_file())):

@@ -77,3 +77,24 @@ def build_time(path: Path, rows: list[dict], labels: list[str]) -> None:
     ax.legend(fontsize=8)
     fig.tight_layout()
     save_png(fig, path)
+
+
+def mixture(path: Path, curves: dict, shares: list[float], threshold: float) -> None:
+    """bench_mixture.py's picture: per scene, the mixture's efficiency bound over the better of
+    the tree and tree off against the tree's share α, one line per mode, with its 95 %
+    interval; the pass threshold dashed."""
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, len(curves), figsize=(3.2 * len(curves), 3.4), dpi=100,
+                             squeeze=False, sharey=True)
+    for ax, (scene, modes) in zip(axes[0], curves.items()):
+        for mode, ratios in modes.items():
+            ax.errorbar(shares, [r[0] for r in ratios], yerr=[r[1] for r in ratios],
+                        marker="o", markersize=3, capsize=2, label=mode)
+        ax.axhline(threshold, linestyle="--", color="black", linewidth=0.8)
+        ax.set_title(scene, fontsize=9)
+        ax.set_xlabel("tree's share α")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0][0].set_ylabel("efficiency bound / better of tree, off")
+    fig.tight_layout()
+    save_png(fig, path)

@@ -22,6 +22,15 @@ def write_csv(path: Path, rows: list[dict], fields: list[str] | None = None) -> 
     write_text_atomic(path, buf.getvalue())
 
 
+def write_rows_csv(path: Path, header: list[str], rows: list[list]) -> None:
+    """A CSV of plain rows under one header line (repeated names such as "ci" allowed)."""
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(header)
+    w.writerows(rows)
+    write_text_atomic(path, buf.getvalue())
+
+
 def markdown(args, rows: list[dict], ratio_rows: list[dict], skipped: list) -> list[str]:
     header = (f"bench.py: {args.width}x{args.height} (a .blend: the largest percentage of its "
               f"resolution that fits), {args.seeds} seeds, ladder {','.join(map(str, args.ladder))} "
