@@ -14,7 +14,8 @@ For each scene and mode this renders `tree` (the defaults) and `off` (`use_light
 from the scene's XML as exported and from the same XML with its light elements reversed (moved
 to the end of the file in the opposite order), by seed in alternating order, one render thread,
 and prints and writes (results/bench_light_order/<UTC date>/table.md) each line's relMSE in both
-orders and their ratio, reversed over exported, with 95 % intervals over seeds.
+orders and their ratio, reversed over exported, with 95 % intervals over seeds (the `lights`
+column counts the light elements moved, portals included).
 
     python scripts/bench_light_order.py [--scenes blend_files/sun_lamps.blend,...] [--seeds 8] \\
         [--samples 16] [--modes direct,full]

@@ -141,7 +141,9 @@ def main(argv: list[str]) -> int:
                                  if oracle else None) for k in ("tree", "off", name)}
                 o = rel.get("oracle")
                 cells = [scene, mode, name, fmt(*rel["tree"], 4), fmt(*rel["off"], 4),
-                         fmt(*rel[name], 4), fmt(*o, 4) if o else "n/a (> 64 emitters)",
+                         fmt(*rel[name], 4),
+                         fmt(*o, 4) if o else "not run" if args.no_oracle else
+                         "n/a (> 64 emitters)",
                          fmt(*vs_tree), fmt(*vs_off), f"{fmt(*vs_better)} ({better})",
                          "yes" if passed else "**no**",
                          f"{int(worse.sum())} of {worse.size}"]
