@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # benchmark/, scenes/
 from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from scenes import builtin_scenes  # noqa: E402
 from benchmark import BenchError, parser, run_cli  # noqa: E402
-from benchmark.paired import (Line, add_arguments, check_modes, check_scenes,  # noqa: E402
+from benchmark.paired import (Line, add_arguments, checked_arguments,  # noqa: E402
                               reference, regions_worse, run_lines, scene_xml)
 from benchmark.tables import write_rows_csv  # noqa: E402
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
@@ -52,12 +52,7 @@ def main(argv: list[str]) -> int:
     except ValueError as e:
         raise BenchError(str(e)) from None
     base_v, cand_v = VARIANTS
-    scenes = args.scenes.split(",")
-    check_scenes(scenes)
-    modes = args.modes.split(",")
-    check_modes(modes)
-    if args.seeds < 2:
-        raise BenchError("--seeds must be at least 2 (confidence intervals)")
+    scenes, modes = checked_arguments(args)
     binary = runner.check_binary(runner.default_binary())
     # References: the unpatched control at its only setting, which the patched default
     # reproduces bit for bit (tested); so they stay valid while the series changes.

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import sys
 import xml.etree.ElementTree as ET
-from datetime import datetime, timezone
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
@@ -33,9 +32,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # benchmark/, scenes/
 from light_tree_ab import compare, runner  # noqa: E402
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
-from benchmark import BenchError, parser, run_cli  # noqa: E402
-from benchmark.paired import (Line, add_arguments, check_modes, check_scenes,  # noqa: E402
-                              reference, run_lines, scene_xml)
+from benchmark import parser, run_cli  # noqa: E402
+from benchmark.paired import (Line, add_arguments, checked_arguments, output_folder,  # noqa: E402
+                              run_description, reference, run_lines, scene_xml)
 from bench_selection import fmt  # noqa: E402
 
 
@@ -60,19 +59,11 @@ def main(argv: list[str]) -> int:
                     help="comma-separated .blend files or built-in scenes")
     add_arguments(ap, reference_samples=1024)
     args = ap.parse_args(argv)
-    scenes = args.scenes.split(",")
-    check_scenes(scenes)
-    modes = args.modes.split(",")
-    check_modes(modes)
-    if args.seeds < 2:
-        raise BenchError("--seeds must be at least 2 (confidence intervals)")
+    scenes, modes = checked_arguments(args)
     binary = runner.check_binary(runner.default_binary())
     ref_binary = runner.check_binary(runner.default_binary("unpatched"))
     lines = {"tree": Line({}, {}, binary), "off": Line({}, TREE_OFF.integrator, binary)}
-    stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d")
-    out = args.out or runner.REPO_ROOT / "results" / "bench_light_order" / stamp
-    out.mkdir(parents=True, exist_ok=True)
-    args.cache.mkdir(parents=True, exist_ok=True)
+    out = output_folder(args, "bench_light_order")
 
     cells = ["scene", "mode", "lights", "relMSE tree", "tree reversed", "ratio",
              "relMSE off", "off reversed", "ratio"]
@@ -94,8 +85,7 @@ def main(argv: list[str]) -> int:
                         fmt(*compare.paired_ratio_ci(b, a))]
             md.append("| " + " | ".join(row) + " |")
             print(md[-1], flush=True)
-    header = (f"{args.seeds} seeds, {args.samples} spp, {args.width}x{args.height}, one render "
-              f"thread, reference {args.reference_samples} spp (unpatched, exported order); "
+    header = (f"{run_description(args)} (unpatched, exported order); "
               f"tree: the defaults; off: {TREE_OFF.description}; reversed: the scene's lights "
               f"listed in the opposite order; ratio: reversed over exported, paired by seed; ± "
               f"is a 95 % interval over seeds.\n\n")

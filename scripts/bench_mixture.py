@@ -34,7 +34,6 @@ scene's bound over the better of tree and tree off against α, one line per mode
 from __future__ import annotations
 
 import sys
-from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
@@ -46,8 +45,8 @@ from light_tree_ab import compare, runner  # noqa: E402
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 from benchmark import BenchError, parser, plots, run_cli  # noqa: E402
-from benchmark.paired import (Line, add_arguments, check_modes, check_scenes,  # noqa: E402
-                              reference, run_lines, scene_xml)
+from benchmark.paired import (Line, add_arguments, checked_arguments, output_folder,  # noqa: E402
+                              run_description, scene_mode_runs)
 from benchmark.tables import write_rows_csv  # noqa: E402
 from bench_selection import ORACLE_LIMIT, PASS_RATIO, fmt, parse_setting  # noqa: E402
 
@@ -94,12 +93,7 @@ def main(argv: list[str]) -> int:
     args = ap.parse_args(argv)
     shares = parse_shares(args.shares)
     sockets = parse_setting(args.setting) if args.setting else {}
-    scenes = args.scenes.split(",")
-    check_scenes(scenes)
-    modes = args.modes.split(",")
-    check_modes(modes)
-    if args.seeds < 2:
-        raise BenchError("--seeds must be at least 2 (confidence intervals)")
+    scenes, modes = checked_arguments(args)
     binary = runner.check_binary(runner.default_binary())
     oracle_binary = runner.check_binary(runner.default_binary("oracle"))
     ref_binary = runner.check_binary(runner.default_binary("unpatched"))
@@ -108,10 +102,7 @@ def main(argv: list[str]) -> int:
         lines[mix_name(s)] = Line(sockets, {"light_selection_oracle": True,
                                             "light_selection_tree_share": s}, oracle_binary)
 
-    stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d")
-    out = args.out or runner.REPO_ROOT / "results" / "bench_mixture" / stamp
-    out.mkdir(parents=True, exist_ok=True)
-    args.cache.mkdir(parents=True, exist_ok=True)
+    out = output_folder(args, "bench_mixture")
 
     def over_limit(name: str, error: runner.RenderError) -> bool:
         return name.startswith("mix-") and ORACLE_LIMIT in str(error)
@@ -124,41 +115,36 @@ def main(argv: list[str]) -> int:
              f"shares ≥ {PASS_RATIO} × better end"]
     md = ["| " + " | ".join(cells) + " |", "|" + "---|" * len(cells)]
     rows, curves = [], {}
-    for token in scenes:
-        scene, xml = scene_xml(token, out, args.width, args.height)
-        for mode in modes:
-            ref = reference(xml, scene, mode, args.reference_samples, args.cache, ref_binary)
-            runs = run_lines(xml, scene, mode, lines, ref, args.seeds, args.samples, out,
-                             skip=over_limit, threads=1)
-            if mix_name(shares[0]) not in runs:
-                md.append("| " + " | ".join([scene, mode, *["n/a (> 64 emitters)"] *
-                                             (len(cells) - 2)]) + " |")
-                print(md[-1], flush=True)
-                continue
-            eff = {k: r.efficiencies() for k, r in runs.items()}
-            better = "tree" if np.mean(eff["tree"]) >= np.mean(eff["off"]) else "off"
-            rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
-            ratios = [compare.paired_ratio_ci(bound(runs, s), eff[better]) for s in shares]
-            passing = [f"{s:g}" for s, r in zip(shares, ratios) if r[0] >= PASS_RATIO]
-            # The same against the ends, which pick through the same per-emitter machinery: free
-            # of the stratification that ties the selection to the order of the emitters.
-            end = 1.0 if np.mean(bound(runs, 1.0)) >= np.mean(bound(runs, 0.0)) else 0.0
-            to_end = [compare.paired_ratio_ci(bound(runs, s), bound(runs, end)) for s in inner]
-            passing_end = [f"{s:g}" for s, r in zip(inner, to_end) if r[0] >= PASS_RATIO]
-            row = [scene, mode, fmt(*rel["tree"], 4), fmt(*rel["off"], 4),
-                   *[fmt(*rel[mix_name(s)], 4) for s in shares],
-                   *[f"{fmt(*r)} ({better})" for r in ratios], ", ".join(passing) or "none",
-                   *[f"{fmt(*r)} ({mix_name(end)})" for r in to_end],
-                   ", ".join(passing_end) or "none"]
-            md.append("| " + " | ".join(row) + " |")
+    for scene, mode, ref, runs in scene_mode_runs(args, scenes, modes, lines, out,
+                                                  ref_binary, skip=over_limit):
+        if mix_name(shares[0]) not in runs:
+            md.append("| " + " | ".join([scene, mode, *["n/a (> 64 emitters)"] *
+                                         (len(cells) - 2)]) + " |")
             print(md[-1], flush=True)
-            rows.append([scene, mode, better, *rel["tree"], *rel["off"],
-                         *[x for s in shares for x in rel[mix_name(s)]],
-                         *[x for r in ratios for x in r], end,
-                         *[x for r in to_end for x in r]])
-            curves.setdefault(scene, {})[mode] = ratios
-    header = (f"{args.seeds} seeds, {args.samples} spp, {args.width}x{args.height}, one render "
-              f"thread, reference {args.reference_samples} spp (unpatched); tree: "
+            continue
+        eff = {k: r.efficiencies() for k, r in runs.items()}
+        better = "tree" if np.mean(eff["tree"]) >= np.mean(eff["off"]) else "off"
+        rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
+        ratios = [compare.paired_ratio_ci(bound(runs, s), eff[better]) for s in shares]
+        passing = [f"{s:g}" for s, r in zip(shares, ratios) if r[0] >= PASS_RATIO]
+        # The same against the ends, which pick through the same per-emitter machinery: free
+        # of the stratification that ties the selection to the order of the emitters.
+        end = 1.0 if np.mean(bound(runs, 1.0)) >= np.mean(bound(runs, 0.0)) else 0.0
+        to_end = [compare.paired_ratio_ci(bound(runs, s), bound(runs, end)) for s in inner]
+        passing_end = [f"{s:g}" for s, r in zip(inner, to_end) if r[0] >= PASS_RATIO]
+        row = [scene, mode, fmt(*rel["tree"], 4), fmt(*rel["off"], 4),
+               *[fmt(*rel[mix_name(s)], 4) for s in shares],
+               *[f"{fmt(*r)} ({better})" for r in ratios], ", ".join(passing) or "none",
+               *[f"{fmt(*r)} ({mix_name(end)})" for r in to_end],
+               ", ".join(passing_end) or "none"]
+        md.append("| " + " | ".join(row) + " |")
+        print(md[-1], flush=True)
+        rows.append([scene, mode, better, *rel["tree"], *rel["off"],
+                     *[x for s in shares for x in rel[mix_name(s)]],
+                     *[x for r in ratios for x in r], end,
+                     *[x for r in to_end for x in r]])
+        curves.setdefault(scene, {})[mode] = ratios
+    header = (f"{run_description(args)} (unpatched); tree: "
               f"{' '.join(f'{k}={v}' for k, v in sockets.items()) or 'the defaults'}; off: "
               f"{TREE_OFF.description}; mix α: `light_selection_tree_share=α` (build/oracle); "
               f"bound = efficiency of the mixture at the least time it can take (the tree's; "

@@ -25,7 +25,6 @@ fractions: narrow enough for a README), and a side-by-side PNG per scene and mod
 from __future__ import annotations
 
 import sys
-from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
@@ -37,8 +36,8 @@ from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from light_tree_ab.baselines import TREE_OFF  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 from benchmark import BenchError, parser, run_cli  # noqa: E402
-from benchmark.paired import (Line, add_arguments, check_modes, check_scenes,  # noqa: E402
-                              reference, regions_worse, run_lines, scene_xml)
+from benchmark.paired import (Line, add_arguments, checked_arguments, output_folder,  # noqa: E402
+                              run_description, regions_worse, scene_mode_runs)
 from benchmark.tables import write_rows_csv  # noqa: E402
 
 DEFAULT_SETTING = ("light_tree_world=irradiance light_tree_energy=exact "
@@ -77,12 +76,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--no-oracle", action="store_true", help="leave the oracle line out")
     args = ap.parse_args(argv)
     settings = [parse_setting(s) for s in (args.setting or [DEFAULT_SETTING])]
-    scenes = args.scenes.split(",")
-    check_scenes(scenes)
-    modes = args.modes.split(",")
-    check_modes(modes)
-    if args.seeds < 2:
-        raise BenchError("--seeds must be at least 2 (confidence intervals)")
+    scenes, modes = checked_arguments(args)
     binary = runner.check_binary(runner.default_binary())
     ref_binary = runner.check_binary(runner.default_binary("unpatched"))
     lines = {"tree": Line({}, {}, binary), "off": Line({}, TREE_OFF.integrator, binary)}
@@ -97,10 +91,7 @@ def main(argv: list[str]) -> int:
         oracle_binary = runner.check_binary(runner.default_binary("oracle"))
         lines["oracle"] = Line({}, {"light_selection_oracle": True}, oracle_binary)
 
-    stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d")
-    out = args.out or runner.REPO_ROOT / "results" / "bench_selection" / stamp
-    out.mkdir(parents=True, exist_ok=True)
-    args.cache.mkdir(parents=True, exist_ok=True)
+    out = output_folder(args, "bench_selection")
 
     def over_limit(name: str, error: runner.RenderError) -> bool:
         return name == "oracle" and ORACLE_LIMIT in str(error)
@@ -118,52 +109,47 @@ def main(argv: list[str]) -> int:
     short = ["| " + " | ".join(short_cells) + " |", "|" + "---|" * len(short_cells)]
     rows = []
     passes = []
-    for token in scenes:
-        scene, xml = scene_xml(token, out, args.width, args.height)
-        for mode in modes:
-            ref = reference(xml, scene, mode, args.reference_samples, args.cache, ref_binary)
-            runs = run_lines(xml, scene, mode, lines, ref, args.seeds, args.samples, out,
-                             skip=over_limit, threads=1)
-            eff = {k: r.efficiencies() for k, r in runs.items()}
-            rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
-            oracle = runs.get("oracle")
-            for name in names:
-                vs_tree = compare.paired_ratio_ci(eff[name], eff["tree"])
-                vs_off = compare.paired_ratio_ci(eff[name], eff["off"])
-                # The better of the two by mean efficiency on this scene and mode.
-                better = "tree" if np.mean(eff["tree"]) >= np.mean(eff["off"]) else "off"
-                vs_better = vs_tree if better == "tree" else vs_off
-                passed = vs_better[0] >= PASS_RATIO
-                passes.append(passed)
-                worse = regions_worse(runs[name].regions, runs["tree"].regions) & \
-                    regions_worse(runs[name].regions, runs["off"].regions)
-                fractions = {k: (compare.paired_ratio_ci(oracle.errors, runs[k].errors)
-                                 if oracle else None) for k in ("tree", "off", name)}
-                o = rel.get("oracle")
-                cells = [scene, mode, name, fmt(*rel["tree"], 4), fmt(*rel["off"], 4),
-                         fmt(*rel[name], 4),
-                         fmt(*o, 4) if o else "not run" if args.no_oracle else
-                         "n/a (> 64 emitters)",
-                         fmt(*vs_tree), fmt(*vs_off), f"{fmt(*vs_better)} ({better})",
-                         "yes" if passed else "**no**",
-                         f"{int(worse.sum())} of {worse.size}"]
-                cells += [fmt(*fractions[k]) if fractions[k] else "n/a" for k in
-                          ("tree", "off", name)]
-                md.append("| " + " | ".join(cells) + " |")
-                short.append("| " + " | ".join([*cells[:3 if many else 2], *cells[9:]]) + " |")
-                print(md[-1], flush=True)
-                rows.append([scene, mode, name, *rel["tree"], *rel["off"], *rel[name],
-                             *(o or (float("nan"),) * 2), *vs_tree, *vs_off, better,
-                             *vs_better, int(passed), int(worse.sum()), worse.size,
-                             *[x for k in ("tree", "off", name)
-                               for x in (fractions[k] or (float("nan"),) * 2)]])
-            figures.side_by_side(out / f"{scene}-{mode}.png",
-                                 [(k, r.first) for k, r in runs.items()], ref,
-                                 f"{scene} ({mode}), {args.samples} spp, seed 1")
+    for scene, mode, ref, runs in scene_mode_runs(args, scenes, modes, lines, out,
+                                                  ref_binary, skip=over_limit):
+        eff = {k: r.efficiencies() for k, r in runs.items()}
+        rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
+        oracle = runs.get("oracle")
+        for name in names:
+            vs_tree = compare.paired_ratio_ci(eff[name], eff["tree"])
+            vs_off = compare.paired_ratio_ci(eff[name], eff["off"])
+            # The better of the two by mean efficiency on this scene and mode.
+            better = "tree" if np.mean(eff["tree"]) >= np.mean(eff["off"]) else "off"
+            vs_better = vs_tree if better == "tree" else vs_off
+            passed = vs_better[0] >= PASS_RATIO
+            passes.append(passed)
+            worse = regions_worse(runs[name].regions, runs["tree"].regions) & \
+                regions_worse(runs[name].regions, runs["off"].regions)
+            fractions = {k: (compare.paired_ratio_ci(oracle.errors, runs[k].errors)
+                             if oracle else None) for k in ("tree", "off", name)}
+            o = rel.get("oracle")
+            cells = [scene, mode, name, fmt(*rel["tree"], 4), fmt(*rel["off"], 4),
+                     fmt(*rel[name], 4),
+                     fmt(*o, 4) if o else "not run" if args.no_oracle else
+                     "n/a (> 64 emitters)",
+                     fmt(*vs_tree), fmt(*vs_off), f"{fmt(*vs_better)} ({better})",
+                     "yes" if passed else "**no**",
+                     f"{int(worse.sum())} of {worse.size}"]
+            cells += [fmt(*fractions[k]) if fractions[k] else "n/a" for k in
+                      ("tree", "off", name)]
+            md.append("| " + " | ".join(cells) + " |")
+            short.append("| " + " | ".join([*cells[:3 if many else 2], *cells[9:]]) + " |")
+            print(md[-1], flush=True)
+            rows.append([scene, mode, name, *rel["tree"], *rel["off"], *rel[name],
+                         *(o or (float("nan"),) * 2), *vs_tree, *vs_off, better,
+                         *vs_better, int(passed), int(worse.sum()), worse.size,
+                         *[x for k in ("tree", "off", name)
+                           for x in (fractions[k] or (float("nan"),) * 2)]])
+        figures.side_by_side(out / f"{scene}-{mode}.png",
+                             [(k, r.first) for k, r in runs.items()], ref,
+                             f"{scene} ({mode}), {args.samples} spp, seed 1")
     summary = (f"{sum(passes)} of {len(passes)} scene × mode × setting rows pass "
                f"(efficiency ≥ {PASS_RATIO} × the better of tree and tree off)")
-    header = (f"{args.seeds} seeds, {args.samples} spp, {args.width}x{args.height}, one render "
-              f"thread, reference {args.reference_samples} spp (unpatched); ± is a 95 % "
+    header = (f"{run_description(args)} (unpatched); ± is a 95 % "
               f"interval over seeds (paired for ratios); off: {TREE_OFF.description}; oracle: "
               f"`light_selection_oracle` (build/oracle), fraction = relMSE(oracle) / relMSE at "
               f"equal samples. {summary}.\n\n")

@@ -59,6 +59,34 @@ def add_arguments(ap, reference_samples: int) -> None:
                     help="reference cache folder")
 
 
+def checked_arguments(args) -> tuple[list[str], list[str]]:
+    """The scenes (`--scenes`) and modes of an equal-sample benchmark's arguments, checked, and
+    at least two seeds (for the intervals); a BenchError names what is wrong."""
+    scenes = args.scenes.split(",")
+    check_scenes(scenes)
+    modes = args.modes.split(",")
+    check_modes(modes)
+    if args.seeds < 2:
+        raise BenchError("--seeds must be at least 2 (confidence intervals)")
+    return scenes, modes
+
+
+def run_description(args) -> str:
+    """The start of a table's header: seeds, samples, size, threads, reference samples."""
+    return (f"{args.seeds} seeds, {args.samples} spp, {args.width}x{args.height}, one render "
+            f"thread, reference {args.reference_samples} spp")
+
+
+def output_folder(args, name: str) -> Path:
+    """--out, or results/NAME/<UTC date>; made, with the reference cache."""
+    from datetime import datetime, timezone
+    stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d")
+    out = args.out or runner.REPO_ROOT / "results" / name / stamp
+    out.mkdir(parents=True, exist_ok=True)
+    args.cache.mkdir(parents=True, exist_ok=True)
+    return out
+
+
 def check_scenes(tokens: list[str]) -> None:
     for s in tokens:
         if not (s in builtin_scenes.SCENES or (s.endswith(".blend") and Path(s).is_file())):
@@ -160,3 +188,16 @@ def run_lines(xml: Path, scene: str, mode: str, lines: dict[str, Line], ref: np.
     for name in dropped:
         del runs[name]
     return runs
+
+
+def scene_mode_runs(args, scenes: list[str], modes: list[str], lines: dict[str, Line],
+                    out: Path, ref_binary: Path, skip=None):
+    """For each scene and mode, in order: (scene name, mode, reference, run_lines() of `lines`
+    at args' seeds and samples, one render thread); the scene exported into `out` at args' size,
+    the reference cached in args.cache."""
+    for token in scenes:
+        scene, xml = scene_xml(token, out, args.width, args.height)
+        for mode in modes:
+            ref = reference(xml, scene, mode, args.reference_samples, args.cache, ref_binary)
+            yield scene, mode, ref, run_lines(xml, scene, mode, lines, ref, args.seeds,
+                                              args.samples, out, skip=skip, threads=1)
