@@ -17,7 +17,8 @@ Its render time is the measuring stick's, not a mixture's, so the efficiency is 
 mixture with α > 0 traverses the tree once per light sample (to sample it, or to evaluate the
 tree's probability of the flat pick) and once per MIS weight, as the tree does, so its time per
 sample is at least the tree's; α = 0 is the flat distribution, at tree off's time. The bound
-is 1 / (relMSE(mix α) × that time), paired by seed, over the better of the tree and tree off.
+is 1 / (relMSE(mix α) × that time), paired by seed, over the better of the tree and tree off;
+the table also gives that least time itself, the tree's render time over tree off's.
 α = 1 and α = 0, always rendered, are the tree's and tree off's selections drawn through the
 same machinery. At several samples per pixel they need not have the tree's and tree off's
 error: Cycles' stratified sampler ties each emitter's light samples to the slice of the
@@ -108,7 +109,7 @@ def main(argv: list[str]) -> int:
         return name.startswith("mix-") and ORACLE_LIMIT in str(error)
 
     inner = shares[1:-1]
-    cells = ["scene", "mode", "relMSE tree", "relMSE off",
+    cells = ["scene", "mode", "relMSE tree", "relMSE off", "time per sample tree / off",
              *[f"relMSE {mix_name(s)}" for s in shares],
              *[f"bound {mix_name(s)} / better" for s in shares], f"shares ≥ {PASS_RATIO}",
              *[f"bound {mix_name(s)} / better end" for s in inner],
@@ -132,14 +133,17 @@ def main(argv: list[str]) -> int:
         end = 1.0 if np.mean(bound(runs, 1.0)) >= np.mean(bound(runs, 0.0)) else 0.0
         to_end = [compare.paired_ratio_ci(bound(runs, s), bound(runs, end)) for s in inner]
         passing_end = [f"{s:g}" for s, r in zip(inner, to_end) if r[0] >= PASS_RATIO]
-        row = [scene, mode, fmt(*rel["tree"], 4), fmt(*rel["off"], 4),
+        # The render time (same samples) of the tree over tree off's, paired by seed: what any
+        # mixture with α > 0 pays at least.
+        time = compare.paired_ratio_ci(runs["tree"].times, runs["off"].times)
+        row = [scene, mode, fmt(*rel["tree"], 4), fmt(*rel["off"], 4), fmt(*time),
                *[fmt(*rel[mix_name(s)], 4) for s in shares],
                *[f"{fmt(*r)} ({better})" for r in ratios], ", ".join(passing) or "none",
                *[f"{fmt(*r)} ({mix_name(end)})" for r in to_end],
                ", ".join(passing_end) or "none"]
         md.append("| " + " | ".join(row) + " |")
         print(md[-1], flush=True)
-        rows.append([scene, mode, better, *rel["tree"], *rel["off"],
+        rows.append([scene, mode, better, *rel["tree"], *rel["off"], *time,
                      *[x for s in shares for x in rel[mix_name(s)]],
                      *[x for r in ratios for x in r], end,
                      *[x for r in to_end for x in r]])
@@ -156,6 +160,7 @@ def main(argv: list[str]) -> int:
     write_text_atomic(out / "table.md", table)
     write_rows_csv(out / "table.csv", [
         "scene", "mode", "better", "relmse_tree", "ci", "relmse_off", "ci",
+        "time_tree_over_off", "ci",
         *[c for s in shares for c in (f"relmse_mix_{s:g}", "ci")],
         *[c for s in shares for c in (f"bound_mix_{s:g}_over_better", "ci")], "better_end",
         *[c for s in inner for c in (f"bound_mix_{s:g}_over_better_end", "ci")]], rows)

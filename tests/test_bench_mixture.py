@@ -41,10 +41,12 @@ def test_every_share_has_a_relmse_and_a_bound(run):
     assert line in stdout
     cells = line.strip("| ").split(" | ")
     n = len(SHARES)
-    bounds = [float(c.split(" ± ")[0]) for c in cells[4 + n:4 + 2 * n]]
-    assert cells[4 + 2 * n] == (", ".join(s for s, b in zip(SHARES, bounds) if b >= 0.95)
+    assert float(cells[4].split(" ± ")[0]) == pytest.approx(float(values["time_tree_over_off"]),
+                                                             abs=0.006)   # a rounded cell
+    bounds = [float(c.split(" ± ")[0]) for c in cells[5 + n:5 + 2 * n]]
+    assert cells[5 + 2 * n] == (", ".join(s for s, b in zip(SHARES, bounds) if b >= 0.95)
                                 or "none")
-    to_end = [float(c.split(" ± ")[0]) for c in cells[5 + 2 * n:5 + 2 * n + len(INNER)]]
+    to_end = [float(c.split(" ± ")[0]) for c in cells[6 + 2 * n:6 + 2 * n + len(INNER)]]
     assert cells[-1] == (", ".join(s for s, b in zip(INNER, to_end) if b >= 0.95) or "none")
     assert (folder / "mixture.png").stat().st_size > 2000
 
