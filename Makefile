@@ -18,7 +18,7 @@ build:
 
 # The patched binary with every library it needs outside glibc, $ORIGIN runpaths (runs on
 # bookworm, trixie and newer), and the extension zip with it inside, built by Blender's own
-# `extension build` in a Debian trixie root (scripts/trixie_root.sh, cached outside the repo).
+# `extension build` in a Debian trixie root (scripts/blender_root.sh trixie, cached outside the repo).
 BUNDLE_DIR := $(BUILD_DIR)/bundle/cycles_bundle
 bundle: build
 	scripts/bundle.sh $(BUILD_DIR)/patched/bin/cycles $(BUNDLE_DIR)

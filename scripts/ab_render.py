@@ -28,7 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 import bpy  # noqa: E402
 
 # Nothing here imports numpy, OpenImageIO or matplotlib: main() checks them first.
-from light_tree_ab import optional_imports, runner, variants  # noqa: E402
+from light_tree_ab import errors, optional_imports, runner, variants  # noqa: E402
 
 
 def _arguments() -> list[str]:
@@ -94,8 +94,8 @@ def main(argv: list[str]) -> int:
                             args.samples, args.seeds, args.reference_samples, binary, source,
                             progress=lambda p: print(f"ab_render: [{p.done}/{p.total}] {p.text}",
                                                      flush=True))
-    except (runner.RenderError, ValueError, OSError, ImportError) as e:
-        print(f"ab_render: error: {e}", file=sys.stderr)
+    except Exception as e:  # noqa: BLE001  (one line and status 1; a bug's traceback too)
+        print(f"ab_render: error: {errors.one_line(e, 'ab_render')}", file=sys.stderr)
         return 1
     for line in done.headline:
         print(f"ab_render: {line}")

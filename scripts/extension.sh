@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make extension`: dist/light_tree_ab-<version>-linux_x64.zip, built by Blender's own
 # `blender --command extension build` (Debian trixie's blender 4.3.2, in the root of
-# scripts/trixie_root.sh) from addon/light_tree_ab/ with the relocatable patched Cycles of
+# scripts/blender_root.sh trixie) from addon/light_tree_ab/ with the relocatable patched Cycles of
 # `make bundle` inside as cycles_bundle/. `extension validate` must pass on the source folder
 # and on the zip. Also dist/light_tree_ab-<version>-linux_x64-legacy.zip: the same files in a
 # light_tree_ab/ folder, without the manifest, for Install from Disk as a legacy add-on.
@@ -27,8 +27,8 @@ fi
 out=$(mktemp -d "$dist/.build-XXXXXX")
 trap 'rm -rf "$out"' EXIT
 
-"$here/scripts/trixie_root.sh" >/dev/null
-"$here/scripts/in_trixie.sh" --ro-bind "$bundle" /bundle --bind "$out" /out -- /bin/bash -c '
+"$here/scripts/blender_root.sh" trixie >/dev/null
+"$here/scripts/in_root.sh" trixie --ro-bind "$bundle" /bundle --bind "$out" /out -- /bin/bash -c '
   set -e
   stage=/tmp/stage/light_tree_ab
   mkdir -p /tmp/stage

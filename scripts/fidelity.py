@@ -7,8 +7,15 @@ difference of the block means in standard errors (estimated from the seeds).
     python scripts/fidelity.py SCENE.blend [...] [--samples 16] [--seeds 6] [--percentage 30]
         [--out DIR] [--json FILE]
 
+Both sides render what is compared, whatever the file was saved for: the scene's render engine
+is set to Cycles (a file saved for EEVEE or another engine's add-on would otherwise render the
+"stock" side with that engine) on the CPU, with the sample clamps off, no denoising, no adaptive
+sampling and no path guiding (`PINNED`); the exporter reads the same settings, so the patched
+side renders them too. The JSON row records the engine the file named and what was pinned.
+
 Prints one line per scene; `--json` writes every number (tests/test_fidelity.py reads it).
 Exit status 1 on an error (one line on stderr), not on a disagreement: judging is the test's.
+A scene the exporter refuses (export/compat.py) is a row with `refused`, not an error.
 """
 from __future__ import annotations
 
@@ -22,8 +29,26 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "addon"))
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
 
-from light_tree_ab import compare, runner  # noqa: E402
+from light_tree_ab import compare, errors, runner  # noqa: E402
+from light_tree_ab.export import compat  # noqa: E402
 from light_tree_ab.export.scene import export_depsgraph  # noqa: E402
+
+# What both sides render with (Cycles' own settings, set on the scene before the export).
+PINNED = {"device": "CPU", "sample_clamp_direct": 0.0, "sample_clamp_indirect": 0.0,
+          "use_denoising": False, "use_adaptive_sampling": False, "use_guiding": False}
+
+
+def pin_settings(scene: bpy.types.Scene, samples: int) -> dict:
+    """Render the scene with Cycles under PINNED and `samples`; what the file had instead."""
+    changed = {}
+    if scene.render.engine != "CYCLES":
+        changed["engine"] = scene.render.engine
+        scene.render.engine = "CYCLES"
+    for name, value in {**PINNED, "samples": samples}.items():
+        if getattr(scene.cycles, name) != value:
+            changed[name] = getattr(scene.cycles, name)
+            setattr(scene.cycles, name, value)
+    return changed
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 
 
@@ -41,13 +66,21 @@ def _stock_render(scene: bpy.types.Scene, seed: int, path: Path) -> None:
 
 def compare_scene(blend: Path, out: Path, samples: int, seeds: int, percentage: int,
                   binary: Path) -> dict:
-    bpy.ops.wm.open_mainfile(filepath=str(blend), load_ui=False)
+    try:
+        bpy.ops.wm.open_mainfile(filepath=str(blend), load_ui=False)
+    except RuntimeError as e:
+        raise runner.RenderError(f"cannot read {blend}: {str(e).strip().splitlines()[-1]}") \
+            from None
     scene = bpy.context.scene
     scene.render.resolution_percentage = percentage
-    scene.cycles.samples = samples
-    scene.cycles.device = "CPU"
+    file_settings = pin_settings(scene, samples)
     out.mkdir(parents=True, exist_ok=True)
-    exported = export_depsgraph(bpy.context.evaluated_depsgraph_get(), out / "scene.xml")
+    row = {"scene": blend.name, "blender": bpy.app.version_string,
+           "file_settings": file_settings}
+    try:
+        exported = export_depsgraph(bpy.context.evaluated_depsgraph_get(), out / "scene.xml")
+    except compat.Unsupported as e:
+        return {**row, "refused": str(e)}
     stock, ours, t_stock, t_ours = [], [], [], []
     for seed in range(seeds):
         path = out / f"stock_seed{seed}.exr"
@@ -60,7 +93,7 @@ def compare_scene(blend: Path, out: Path, samples: int, seeds: int, percentage: 
     a, b = np.stack(ours), np.stack(stock)
     z = compare.block_z_scores(a, b)
     worst = np.unravel_index(int(np.argmax(z)), z.shape)
-    return {"scene": blend.name, "width": int(a.shape[2]), "height": int(a.shape[1]),
+    return {**row, "width": int(a.shape[2]), "height": int(a.shape[1]),
             "samples": samples, "seeds": seeds, "light_kinds": sorted(exported.light_kinds),
             "warnings": exported.warnings,
             "mean_patched": float(a.mean()), "mean_stock": float(b.mean()),
@@ -90,14 +123,17 @@ def main(argv: list[str]) -> int:
             row = compare_scene(blend.resolve(), args.out / blend.stem, args.samples, args.seeds,
                                 args.percentage, args.binary)
             rows.append(row)
+            if "refused" in row:
+                print(f"fidelity: {row['scene']:20s} refused: {row['refused']}", flush=True)
+                continue
             print(f"fidelity: {row['scene']:20s} {row['width']}x{row['height']} "
                   f"mean rel. diff {100 * row['mean_relative_difference']:+.3f} %  "
                   f"max |block z| {row['max_block_z']:.2f} of {row['blocks']}", flush=True)
         if args.json:
             args.json.parent.mkdir(parents=True, exist_ok=True)
             write_text_atomic(args.json, json.dumps(rows, indent=2) + "\n")
-    except (runner.RenderError, OSError, ValueError, RuntimeError) as e:
-        print(f"fidelity: error: {str(e).strip().splitlines()[-1]}", file=sys.stderr)
+    except Exception as e:  # noqa: BLE001  (one line and status 1; a bug's traceback too)
+        print(f"fidelity: error: {errors.one_line(e, 'fidelity')}", file=sys.stderr)
         return 1
     return 0
 

@@ -12,10 +12,10 @@ legacy=$here/dist/light_tree_ab-$version-linux_x64-legacy.zip
 for f in "$zip" "$legacy"; do
   [ -f "$f" ] || { echo "test_blender: no $f (run \`make extension\`)" >&2; exit 1; }
 done
-"$here/scripts/trixie_root.sh" >/dev/null
+"$here/scripts/blender_root.sh" trixie >/dev/null
 results=$here/results/test-blender
 rm -rf "$results"; mkdir -p "$results"
-exec "$here/scripts/in_trixie.sh" --ro-bind "$zip" /dist/extension.zip --ro-bind "$legacy" /dist/legacy.zip \
+exec "$here/scripts/in_root.sh" trixie --ro-bind "$zip" /dist/extension.zip --ro-bind "$legacy" /dist/legacy.zip \
   --bind "$results" /results --env LTAB_ZIP=/dist/extension.zip --env LTAB_LEGACY_ZIP=/dist/legacy.zip \
   --env LTAB_RESULTS=/results -- \
   python3 -m pytest -p no:cacheprovider -q -rA /project/scripts/test_blender "$@"

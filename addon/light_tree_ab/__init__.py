@@ -22,7 +22,7 @@ bl_info = {
 
 # Registration order: the preferences and settings first (the panel draws them), the engine
 # before the panel (the panel polls for it); unregistration in reverse.
-_MODULES = ("preferences", "properties", "engine", "operators", "ui")
+_MODULES = ("preferences", "properties", "findings", "engine", "operators", "ui")
 
 
 def _modules():

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import bpy
 
-from . import optional_imports, properties, runner
+from . import errors, optional_imports, properties, runner
 
 
 class LightTreeABRenderEngine(bpy.types.RenderEngine):
@@ -23,34 +23,40 @@ class LightTreeABRenderEngine(bpy.types.RenderEngine):
     bl_use_postprocess = True
 
     def render(self, depsgraph: bpy.types.Depsgraph) -> None:
+        # Whatever fails ends this render with one line in the UI and the console; nothing
+        # escapes into Blender's render job (errors.py).
+        try:
+            self._render(depsgraph)
+        except Exception as e:  # noqa: BLE001
+            if not self.test_break():
+                message = errors.one_line(e)
+                print(f"Light Tree A/B: {message}", flush=True)
+                self.report({'ERROR'}, message)
+
+    def _render(self, depsgraph: bpy.types.Depsgraph) -> None:
         scene = depsgraph.scene
         settings = scene.light_tree_ab
-        try:
-            # Imported here: the exporter needs numpy, registering the add-on does not.
-            optional_imports.require("Rendering with Cycles Light Tree A/B", optional_imports.EXPORT)
-            from .export import settings as export_settings
-            from .export.scene import export_depsgraph
-            binary = properties.binary_path(settings)
-            with tempfile.TemporaryDirectory(prefix="ltab-render-") as tmp:
-                self.update_stats("", "Light Tree A/B: exporting")
-                exported = export_depsgraph(depsgraph, Path(tmp) / "scene.xml")
-                for warning in exported.warnings:
-                    self.report({'WARNING'}, warning)
-                seed = export_settings.integrator(scene, lambda text: None)["seed"]
-                variant = properties.assignment(settings)
-                self.update_stats("", "Light Tree A/B: rendering " +
-                                  ", ".join(f"{k}={v}" for k, v in variant.items()))
-                done = runner.render(
-                    runner.RenderJob(exported.path, Path(tmp) / "render.exr",
-                                     scene.cycles.samples, seed, variant, binary=binary),
-                    progress=self.update_progress, cancel=self.test_break)
-                self._write_result(done.output, exported.width, exported.height)
-                if done.render_time is not None:
-                    self.update_stats("", f"Light Tree A/B: render time {done.render_time:.2f} s")
-        except (runner.RenderError, ValueError, OSError, ImportError) as e:
-            if not self.test_break():
-                self.report({'ERROR'}, str(e))
-
+        # Imported here: the exporter needs numpy, registering the add-on does not.
+        optional_imports.require("Rendering with Cycles Light Tree A/B", optional_imports.EXPORT)
+        from .export import settings as export_settings
+        from .export.scene import export_depsgraph
+        binary = properties.binary_path(settings)
+        with tempfile.TemporaryDirectory(prefix="ltab-render-") as tmp:
+            self.update_stats("", "Light Tree A/B: exporting")
+            exported = export_depsgraph(depsgraph, Path(tmp) / "scene.xml")
+            for warning in exported.warnings:
+                self.report({'WARNING'}, warning)
+            seed = export_settings.integrator(scene, lambda text: None)["seed"]
+            variant = properties.assignment(settings)
+            self.update_stats("", "Light Tree A/B: rendering " +
+                              ", ".join(f"{k}={v}" for k, v in variant.items()))
+            done = runner.render(
+                runner.RenderJob(exported.path, Path(tmp) / "render.exr",
+                                 scene.cycles.samples, seed, variant, binary=binary),
+                progress=self.update_progress, cancel=self.test_break)
+            self._write_result(done.output, exported.width, exported.height)
+            if done.render_time is not None:
+                self.update_stats("", f"Light Tree A/B: render time {done.render_time:.2f} s")
 
     def _write_result(self, exr: Path, width: int, height: int) -> None:
         """The EXR into the Render Result's Combined pass. RenderLayer.load_from_file() wants

@@ -15,7 +15,7 @@ from typing import Optional
 
 import bpy
 
-from . import optional_imports, properties, runner
+from . import errors, optional_imports, properties, runner
 from .background_job import BackgroundJob, Progress
 
 TIMER_INTERVAL = 0.25   # seconds between progress updates
@@ -70,8 +70,8 @@ class LIGHTTREEAB_OT_render_ab(bpy.types.Operator):
     def invoke(self, context: bpy.types.Context, event: bpy.types.Event) -> set[str]:
         try:
             self._job = self._start(context)
-        except (runner.RenderError, ValueError, OSError, ImportError) as e:
-            self.report({'ERROR'}, str(e))
+        except Exception as e:  # noqa: BLE001  (errors.py: one line, Blender keeps running)
+            self._fail(errors.one_line(e))
             return {'CANCELLED'}
         wm = context.window_manager
         wm.light_tree_ab_job.running = True
@@ -95,7 +95,7 @@ class LIGHTTREEAB_OT_render_ab(bpy.types.Operator):
         if job.error is not None:
             cancelled = job.cancelling and isinstance(job.error, runner.RenderError)
             message = ("A/B cancelled; the output folder keeps the earlier results"
-                       if cancelled else str(job.error))
+                       if cancelled else errors.one_line(job.error))
             # Blender prints the reports of finished operators only: the console gets it here.
             print(f"Light Tree A/B: {message}", flush=True)
             self.report({'WARNING'} if cancelled else {'ERROR'}, message)
@@ -107,15 +107,20 @@ class LIGHTTREEAB_OT_render_ab(bpy.types.Operator):
         """From a script: the same work, waited for."""
         try:
             job = self._start(context)
-        except (runner.RenderError, ValueError, OSError, ImportError) as e:
-            self.report({'ERROR'}, str(e))
+        except Exception as e:  # noqa: BLE001  (errors.py: one line, Blender keeps running)
+            self._fail(errors.one_line(e))
             return {'CANCELLED'}
         job.join()
         if job.error is not None:
-            self.report({'ERROR'}, str(job.error))
+            self._fail(errors.one_line(job.error))
             return {'CANCELLED'}
         self._finished(context, job.result)
         return {'FINISHED'}
+
+    def _fail(self, message: str) -> None:
+        # Blender prints the reports of finished operators only: the console gets it here.
+        print(f"Light Tree A/B: {message}", flush=True)
+        self.report({'ERROR'}, message)
 
     def cancel(self, context: bpy.types.Context) -> None:
         """Blender ends the operator (a file is loaded, Blender quits): stop the worker."""
@@ -173,6 +178,7 @@ def show_image(context: bpy.types.Context, image: bpy.types.Image) -> None:
         for area in window.screen.areas:
             if area.type == 'IMAGE_EDITOR':
                 area.spaces.active.image = image
+                _fit_when_drawn(window, area)
                 return
     if context.window is None or bpy.app.background:
         return
@@ -185,6 +191,23 @@ def show_image(context: bpy.types.Context, image: bpy.types.Image) -> None:
     area = max(window.screen.areas, key=lambda a: a.width * a.height)
     area.type = 'IMAGE_EDITOR'
     area.spaces.active.image = image
+    _fit_when_drawn(window, area)
+
+
+def _fit_when_drawn(window: bpy.types.Window, area: bpy.types.Area) -> None:
+    """Fit the whole image into the editor (View ▸ Frame All, with Fit View), as soon as the
+    editor has been drawn once: a new editor has no region size before that, and an old one
+    keeps the zoom of its last image, which cut off the side-by-side's left panels."""
+    def fit() -> None:
+        try:
+            region = next((r for r in area.regions if r.type == 'WINDOW'), None)
+            if region is not None and area.type == 'IMAGE_EDITOR':
+                with bpy.context.temp_override(window=window, area=area, region=region):
+                    bpy.ops.image.view_all(fit_view=True)
+        except (ReferenceError, RuntimeError):   # the window was closed meanwhile
+            pass
+        return None
+    bpy.app.timers.register(fit, first_interval=0.2)
 
 
 class LIGHTTREEAB_OT_refresh_values(bpy.types.Operator):

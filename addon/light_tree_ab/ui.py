@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import bpy
 
-from . import locate, optional_imports, preferences, properties, variants
+from . import findings, locate, optional_imports, preferences, properties, variants
 from .engine import LightTreeABRenderEngine
 
 CYCLES_LIGHTS_PANEL = "CYCLES_RENDER_PT_sampling_lights"
@@ -36,6 +36,8 @@ class LIGHTTREEAB_PT_variants(bpy.types.Panel):
             properties.binary_path(settings)
         except locate.BinaryNotFound as e:
             preferences.draw_not_found(layout, e)
+
+        findings.draw(layout, context)
 
         col = layout.column(heading="Variant")
         for name in variants.SOCKETS:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from typing import Any, Callable
 
+from . import compat
 from .xml_writer import Matrix, matmul, scale
 
 _PANORAMA = {"EQUIRECTANGULAR": "equirectangular",
@@ -45,6 +46,7 @@ def camera(scene: Any, cam_ob: Any, width: int, height: int,
     """(camera-to-world 4×4 in Cycles' convention, camera sockets)."""
     render = scene.render
     data = cam_ob.data
+    compat.audit(data, f"camera '{cam_ob.name}'", warn)
     attrs: dict[str, Any] = {"width": width, "height": height,
                              "nearclip": data.clip_start, "farclip": data.clip_end}
     ctype = {"ORTHO": "orthographic", "PANO": "panorama"}.get(data.type, "perspective")

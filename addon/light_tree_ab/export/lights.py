@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from . import compat
+
 # Blender light type → (Cycles light_type, the light kind the variants table speaks of).
 LIGHT_TYPES = {"POINT": ("point", "point"), "SPOT": ("spot", "spot"),
                "SUN": ("distant", "sun"), "AREA": ("area", "area")}
@@ -34,7 +36,8 @@ def light_sockets(light: Any) -> dict[str, Any]:
         own_v, ellipse = _AREA_SHAPES[light.shape]
         attrs.update(size=1.0, sizeu=light.size, sizev=light.size_y if own_v else light.size,
                      ellipse=ellipse, spread=light.spread)
-    attrs["strength"] = [c * light.energy for c in light.color]
+    attrs["strength"] = compat.light_strength(light)
+    attrs["normalize"] = compat.light_normalize(light)
     clight = light.cycles
     attrs["cast_shadow"] = light.use_shadow
     attrs["use_mis"] = clight.use_multiple_importance_sampling

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from . import compat
 from .context import ExportContext, rows
 from .images import ImageFiles
 from .shaders import Graph, ShaderGraphExporter
@@ -35,8 +36,11 @@ class Shaders:
         if key in self._shaders:
             return self._shaders[key][0]
         name = self._name("material", mat.name)
-        exporter = self.graph_exporter(f"material '{mat.name}'")
-        if mat.use_nodes and mat.node_tree:
+        label = f"material '{mat.name}'"
+        exporter = self.graph_exporter(label)
+        compat.audit(mat, label, self.ctx.warn)
+        compat.audit(mat.cycles, label, self.ctx.warn)
+        if compat.uses_nodes(mat):
             graph = exporter.export_tree(mat.node_tree)
         else:
             graph = Graph([("diffuse_bsdf", "diffuse", {"color": list(mat.diffuse_color)[:3]})],
@@ -46,7 +50,7 @@ class Shaders:
             "emission_sampling_method": cmat.emission_sampling.lower(),
             "use_transparent_shadow": mat.use_transparent_shadow,
             "use_bump_map_correction": cmat.use_bump_map_correction,
-            "heterogeneous_volume": not cmat.homogeneous_volume,
+            "heterogeneous_volume": compat.heterogeneous_volume(cmat),
             "volume_sampling_method": cmat.volume_sampling.lower(),
             "volume_interpolation_method": cmat.volume_interpolation.lower(),
             "volume_step_rate": cmat.volume_step_rate,
@@ -56,6 +60,7 @@ class Shaders:
         }
         self.ctx.doc.shader(name, graph.nodes, graph.links, **attrs)
         self._shaders[key] = (name, graph)
+        compat.volume_warning(graph, label, self.ctx.warn)
         return name
 
     def light(self, light: Any) -> str:
@@ -63,6 +68,8 @@ class Shaders:
         if key in self._shaders:
             return self._shaders[key][0]
         name = self._name("light", light.name)
+        compat.audit(light, f"light '{light.name}'", self.ctx.warn)
+        compat.audit(light.cycles, f"light '{light.name}'", self.ctx.warn)
         if light.use_nodes and light.node_tree:
             graph = self.graph_exporter(f"light '{light.name}'").export_tree(light.node_tree)
         else:

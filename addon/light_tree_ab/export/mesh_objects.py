@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from . import geometry
+from . import compat, geometry
 from .context import ExportContext, rows
 from .materials import Shaders
 
@@ -48,11 +48,13 @@ class MeshObjects:
         slots = [slot.material for slot in ob.material_slots]
         shaders = [self.shaders.material(m) if m is not None else None for m in slots]
         cob = ob.cycles
+        compat.audit(ob, f"object '{ob.name}'", self.ctx.warn)
+        shading_offset, geometry_offset = compat.shadow_terminator(ob)
         object_attrs = {"visibility": visibility, "use_holdout": holdout,
                         "is_shadow_catcher": ob.is_shadow_catcher or
                         (parent is not None and parent.is_shadow_catcher),
-                        "shadow_terminator_shading_offset": cob.shadow_terminator_offset,
-                        "shadow_terminator_geometry_offset": cob.shadow_terminator_geometry_offset,
+                        "shadow_terminator_shading_offset": shading_offset,
+                        "shadow_terminator_geometry_offset": geometry_offset,
                         "ao_distance": cob.ao_distance,
                         "is_caustics_caster": cob.is_caustics_caster,
                         "is_caustics_receiver": cob.is_caustics_receiver,

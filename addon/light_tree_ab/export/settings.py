@@ -7,6 +7,8 @@ from __future__ import annotations
 import math
 from typing import Any, Callable
 
+from . import compat
+
 _PATH_RAY = {"camera": 1 << 0, "transmission": 1 << 2, "diffuse": 1 << 3, "glossy": 1 << 4,
              "scatter": 1 << 7}   # PATH_RAY_* in kernel/types.h
 
@@ -37,6 +39,7 @@ def _to_int32(u: int) -> int:
 
 def integrator(scene: Any, warn: Callable[[str], None]) -> dict[str, Any]:
     c = scene.cycles
+    compat.audit(c, f"scene '{scene.name}'", warn)
     attrs: dict[str, Any] = {
         "min_bounce": c.min_light_bounces, "max_bounce": c.max_bounces,
         "max_diffuse_bounce": c.diffuse_bounces, "max_glossy_bounce": c.glossy_bounces,

@@ -23,6 +23,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional
 
+from . import compat
 from .cycles_nodes import NODES
 from .node_settings import special_settings, tex_mapping
 from .node_types import GROUPS, PARAMS, PASS_THROUGH, TEXTURES_WITH_MAPPING, TYPES
@@ -73,7 +74,11 @@ class ShaderGraphExporter:
         return self.graph
 
     def warn(self, text: str) -> None:
-        self.warnings.append(f"{self.owner}: {text}")
+        self.warn_line(f"{self.owner}: {text}")
+
+    def warn_line(self, text: str) -> None:
+        if text not in self.warnings:
+            self.warnings.append(text)
 
     # -- link resolution ---------------------------------------------------------------------
     def source_of(self, b_input: Any, scope: tuple) -> Source:
@@ -137,6 +142,10 @@ class ShaderGraphExporter:
                       f"the exporter; its outputs are left unconnected")
             self._names[key] = None
             return None
+        if not compat.audit(b_node, f"{self.owner}: node '{_path(scope, b_node)}'",
+                            self.warn_line):
+            self._names[key] = None
+            return None
         name = self._unique(_path(scope, b_node))
         self._names[key] = name
         self._types[name] = xml_type
@@ -186,7 +195,7 @@ class ShaderGraphExporter:
                     attrs[ident] = value
 
     def _param(self, b_node: Any, prop: str, spec: Optional[tuple]) -> Any:
-        value = getattr(b_node, prop, None)
+        value = compat.node_property(b_node, prop)
         if value is None or spec is None:
             return None
         ctype, names = spec

@@ -9,6 +9,8 @@ import re
 from dataclasses import dataclass
 from typing import Any, Callable, Optional, Union
 
+from . import compat
+
 
 @dataclass
 class Const:
@@ -36,6 +38,9 @@ def enum_name(owner: Any, prop: str, names: Optional[tuple],
     ident = getattr(owner, prop)
     if not names:
         return None
+    renamed = compat.cycles_enum_name(owner, prop)
+    if renamed in names:
+        return renamed
     if ident.lower() in names:
         return ident.lower()
     try:

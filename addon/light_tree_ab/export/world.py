@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from . import lights, settings
+from . import compat, lights, settings
 from .context import ExportContext
 from .materials import Shaders
 from .shaders import Graph
@@ -35,7 +35,10 @@ def export_world(ctx: ExportContext, shaders: Shaders, scene: Any, view_layer: A
     """After the lights: a portal makes the world a light too."""
     world = scene.world
     graph = Graph()
-    if world is not None and world.use_nodes and world.node_tree:
+    if world is not None:
+        compat.audit(world, f"world '{world.name}'", ctx.warn)
+        compat.audit(world.cycles, f"world '{world.name}'", ctx.warn)
+    if world is not None and compat.uses_nodes(world):
         graph = shaders.graph_exporter(f"world '{world.name}'").export_tree(world.node_tree)
     elif world is not None:
         graph = Graph([("background_shader", "background",

@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
-# Run a command inside the trixie root (scripts/trixie_root.sh) the way a user's machine would
-# see it: the project read-only at /project *without its build* (an empty /project/build: the
+# Run a command inside a Debian root with Blender (scripts/blender_root.sh: trixie or sid) the
+# way a user's machine would see it: the project read-only at /project *without its build* (an empty /project/build: the
 # bookworm binaries must not be what a test in the root finds), a fresh /tmp and HOME=/tmp/home
 # for every run, /proc, and an environment of its own (no LTAB_BUILD_DIR). Everything is
 # mounted in a private mount namespace, so nothing is left mounted on the host and two runs
 # never see each other's mounts.
 #
-#   scripts/in_trixie.sh [--bind HOST DEST]... [--ro-bind HOST DEST]... [--env NAME=VALUE]... -- CMD [ARG...]
+#   scripts/in_root.sh SUITE [--bind HOST DEST]... [--ro-bind HOST DEST]... [--env NAME=VALUE]... -- CMD [ARG...]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-root=${LTAB_TRIXIE_ROOT:-${LTAB_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/light-tree-ab}/trixie-root}
-die() { echo "in_trixie: $*" >&2; exit 1; }
+cache=${LTAB_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/light-tree-ab}
+die() { echo "in_root: $*" >&2; exit 1; }
+case ${1:-} in
+  trixie) root=${LTAB_TRIXIE_ROOT:-$cache/trixie-root} ;;
+  sid)    root=${LTAB_SID_ROOT:-$cache/sid-root} ;;
+  *) die "usage: scripts/in_root.sh SUITE [options] -- CMD (SUITE: trixie or sid, not '${1:-}')" ;;
+esac
+suite=$1; shift
 [ "$(id -u)" -eq 0 ] || die "needs root (mount namespace, bind mounts, chroot)"
-[ -x "$root/usr/bin/blender" ] || die "no trixie root with blender at $root (run scripts/trixie_root.sh)"
+[ -x "$root/usr/bin/blender" ] || die "no $suite root with blender at $root (run scripts/blender_root.sh $suite)"
 
 binds=() envs=()
 while [ $# -gt 0 ]; do
@@ -25,7 +31,7 @@ while [ $# -gt 0 ]; do
     *) die "unknown option $1 (options: --bind, --ro-bind, --env, then -- CMD)" ;;
   esac
 done
-[ $# -gt 0 ] || die "no command (usage: in_trixie.sh [--bind HOST DEST]... -- CMD [ARG...])"
+[ $# -gt 0 ] || die "no command (usage: in_root.sh SUITE [--bind HOST DEST]... -- CMD [ARG...])"
 
 # The mounts, as a script for the namespace's shell: arguments stay arguments (no quoting).
 # shellcheck disable=SC2016
