@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 BUILD_DIR ?= $(CURDIR)/build
 
 .PHONY: all deps build venv test test-cpp test-py demo demo-xml scenes fidelity screenshot bench-overhead clean \
-        bundle extension test-blender
+        bundle extension test-blender test-versions rna-table
 
 all: build venv
 
@@ -26,10 +26,23 @@ bundle: build
 extension: bundle
 	scripts/extension.sh $(BUNDLE_DIR) dist
 
-# The real client: Debian trixie's blender under Xvfb, the zip installed with Blender's own
-# command, the panel driven with xdotool (screenshots in results/test-blender/).
+# The real clients: Debian trixie's Blender 4.3.2 and sid's Blender 5.2.2 under Xvfb, the zip
+# installed with Blender's own command, the panel driven with xdotool (screenshots in
+# results/test-blender/<suite>/).
 test-blender: extension
-	scripts/test_blender.sh
+	scripts/test_blender.sh trixie
+	scripts/test_blender.sh sid
+
+# The exporter and fidelity tests on Blender 4.2.23, 4.5.18, 5.0.1 (Python 3.11 venvs in .venvs/)
+# and 5.2.3 (Python 3.13, in the trixie root), each against its own Cycles
+# (scripts/blender_versions/versions.txt); 4.3.0 runs in `make test`'s pytest.
+test-versions: build venv bundle
+	-$(PY) scripts/real_blends/fetch_blends.py
+	LTAB_BUILD_DIR=$(BUILD_DIR) scripts/blender_versions/test_matrix.sh
+
+# docs/blender-versions-table.md from the committed RNA dumps and export/compat.py's rules.
+rna-table:
+	$(PYTHON) scripts/blender_versions/rna_table.py
 
 # Python 3.11 (bpy 4.3.0 is a cp311 wheel); the stamp re-installs when requirements change.
 $(VENV)/.stamp: requirements.txt
@@ -44,9 +57,11 @@ $(VENV)/.stamp: requirements.txt
 
 venv: $(VENV)/.stamp
 
-# pytest (the series' GoogleTests, the exporter, the venv's bpy), then the real Blender.
+# pytest (the series' GoogleTests, the exporter, the venv's bpy 4.3.0), the other Blender
+# versions, then the real Blenders.
 test: build venv
 	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) -m pytest -q tests
+	$(MAKE) test-versions
 	$(MAKE) test-blender
 
 # The A/B of the demo .blend (the Figure-1 mix plus what every variant acts on: narrow-spread

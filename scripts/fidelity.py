@@ -4,7 +4,8 @@ with the patched standalone through the exporter, at default variants, over K se
 compare: the mean relative difference of the images and, per 8×8 block and channel, the
 difference of the block means in standard errors (estimated from the seeds).
 
-    python scripts/fidelity.py SCENE.blend [...] [--samples 16] [--seeds 6] [--percentage 30]
+    python scripts/fidelity.py SCENE.blend [...] [--samples 16] [--seeds 6]
+        [--percentage 30 | --size PIXELS] [--out DIR] [--json FILE] [--binary PATH]
         [--out DIR] [--json FILE]
 
 Both sides render what is compared, whatever the file was saved for: the scene's render engine
@@ -64,15 +65,21 @@ def _stock_render(scene: bpy.types.Scene, seed: int, path: Path) -> None:
     bpy.ops.render.render(write_still=True)
 
 
-def compare_scene(blend: Path, out: Path, samples: int, seeds: int, percentage: int,
-                  binary: Path) -> dict:
+def _percentage(render: bpy.types.RenderSettings, size: int) -> int:
+    """The resolution percentage at which the longer side is about `size` pixels."""
+    return max(1, min(100, round(100 * size / max(render.resolution_x, render.resolution_y))))
+
+
+def compare_scene(blend: Path, out: Path, samples: int, seeds: int, percentage: int | None,
+                  binary: Path, size: int | None = None) -> dict:
     try:
         bpy.ops.wm.open_mainfile(filepath=str(blend), load_ui=False)
     except RuntimeError as e:
         raise runner.RenderError(f"cannot read {blend}: {str(e).strip().splitlines()[-1]}") \
             from None
     scene = bpy.context.scene
-    scene.render.resolution_percentage = percentage
+    scene.render.resolution_percentage = (percentage if size is None
+                                          else _percentage(scene.render, size))
     file_settings = pin_settings(scene, samples)
     out.mkdir(parents=True, exist_ok=True)
     row = {"scene": blend.name, "blender": bpy.app.version_string,
@@ -110,6 +117,9 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--samples", type=int, default=16)
     ap.add_argument("--seeds", type=int, default=6)
     ap.add_argument("--percentage", type=int, default=30)
+    ap.add_argument("--size", type=int, default=None,
+                    help="render with the longer side about this many pixels (real files come "
+                         "at any resolution); overrides --percentage")
     ap.add_argument("--out", type=Path, default=runner.REPO_ROOT / "results" / "fidelity")
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--binary", type=Path, default=runner.default_binary())
@@ -121,7 +131,7 @@ def main(argv: list[str]) -> int:
             if not blend.is_file():
                 raise runner.RenderError(f"cannot read {blend}: no such file")
             row = compare_scene(blend.resolve(), args.out / blend.stem, args.samples, args.seeds,
-                                args.percentage, args.binary)
+                                args.percentage, args.binary, args.size)
             rows.append(row)
             if "refused" in row:
                 print(f"fidelity: {row['scene']:20s} refused: {row['refused']}", flush=True)

@@ -19,7 +19,10 @@ BUILD = Path(os.environ.get("LTAB_BUILD_DIR", REPO / "build"))
 
 @pytest.fixture(scope="session")
 def patched() -> Path:
-    return runner.check_binary(BUILD / "patched" / "bin" / "cycles")
+    """The patched build; LTAB_CYCLES_BINARY names another copy of it (the version matrix's
+    5.2 run, inside the trixie root, uses the relocatable bundle of `make bundle`)."""
+    return runner.check_binary(os.environ.get("LTAB_CYCLES_BINARY")
+                               or BUILD / "patched" / "bin" / "cycles")
 
 
 @pytest.fixture(scope="session")

@@ -1,6 +1,12 @@
-"""Fidelity (issue 4's acceptance): for every scene in blend_files/, the patched build at default
-variants through the exporter and stock bpy 4.3.0 agree: |mean relative difference| < 1 % and
-no 8×8 block mean differs by more than 5 standard errors (from the seeds).
+"""Fidelity: for every scene in blend_files/, the patched build at default variants through the
+exporter and the running `bpy`'s own Cycles (4.3.0 in the project venv; 4.2, 4.5, 5.0 and 5.2
+in the version matrix, `make test-versions`) agree: |mean relative difference| < 1 % and no 8×8
+block mean differs by more than 5 standard errors (from the seeds).
+
+Two scenes are made by the running version: one that uses every setting export/compat.py
+translates (scripts/scenes/version_scene.py), and a suite scene saved for EEVEE with the sample
+clamp, denoising and adaptive sampling on, which fidelity.py must render with Cycles under its
+pinned settings on both sides.
 
 Negative controls prove the two criteria can fail on the exporter bugs they are meant to catch:
 a 3 % light strength error, and area lights left visible to the camera (the XML default).
@@ -17,6 +23,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import bpy
+
 from conftest import REPO
 
 from light_tree_ab import compare, runner
@@ -27,14 +35,39 @@ PERCENTAGE = 30     # the scenes are 320×240: 96×72 here
 BLENDS = sorted((REPO / "blend_files").glob("*.blend"))
 
 
+def _made_here(folder: Path) -> list[Path]:
+    """The two scenes this version makes: version_scene.blend, and point.blend saved for
+    EEVEE with the sample clamp, denoising and adaptive sampling on (eevee_point.blend)."""
+    version_scene = folder / "version_scene.blend"
+    proc = subprocess.run([sys.executable, str(REPO / "scripts" / "scenes" / "version_scene.py"),
+                           str(version_scene)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    eevee = folder / "eevee_point.blend"
+    script = f"""
+import bpy
+bpy.ops.wm.open_mainfile(filepath={str(REPO / "blend_files" / "point.blend")!r})
+s = bpy.context.scene
+s.render.engine = next(i.identifier for i in s.render.bl_rna.properties["engine"].enum_items
+                       if "EEVEE" in i.identifier)
+s.cycles.sample_clamp_indirect, s.cycles.sample_clamp_direct = 0.05, 0.05
+s.cycles.use_denoising = s.cycles.use_adaptive_sampling = True
+bpy.ops.wm.save_as_mainfile(filepath={str(eevee)!r})
+"""
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return [version_scene, eevee]
+
+
 @pytest.fixture(scope="module")
 def fidelity(tmp_path_factory, patched) -> tuple[list[dict], Path]:
     out = tmp_path_factory.mktemp("fidelity")
+    blends = BLENDS + _made_here(tmp_path_factory.mktemp("made"))
     proc = subprocess.run([sys.executable, str(REPO / "scripts" / "fidelity.py"),
-                           *map(str, BLENDS), "--seeds", str(SEEDS), "--samples", str(SAMPLES),
+                           *map(str, blends), "--seeds", str(SEEDS), "--samples", str(SAMPLES),
                            "--percentage", str(PERCENTAGE), "--out", str(out),
                            "--json", str(out / "fidelity.json"), "--binary", str(patched)],
-                          capture_output=True, text=True, timeout=900)
+                          capture_output=True, text=True, timeout=1800)
     assert proc.returncode == 0, proc.stderr[-2000:]
     return json.loads((out / "fidelity.json").read_text()), out
 
@@ -101,7 +134,8 @@ def test_suite_scenes_have_what_they_stress(fidelity):
         {"point", "spot", "area", "distant"}
 
 
-@pytest.mark.parametrize("name", [b.name for b in BLENDS])
+@pytest.mark.parametrize("name", [b.name for b in BLENDS]
+                         + ["version_scene.blend", "eevee_point.blend"])
 def test_patched_through_exporter_matches_stock_blender(fidelity, name):
     rows, _ = fidelity
     row = next(r for r in rows if r["scene"] == name)
@@ -109,6 +143,18 @@ def test_patched_through_exporter_matches_stock_blender(fidelity, name):
     assert row["mean_stock"] > 0.01, "scene renders (almost) black: nothing is compared"
     assert abs(row["mean_relative_difference"]) < 0.01, row
     assert row["max_block_z"] < 5.0, row
+
+
+def test_a_file_saved_for_another_engine_is_compared_under_cycles(fidelity):
+    """The "stock" side is Cycles with the clamps, denoising and adaptive sampling off, not
+    the engine or settings the file was saved with (the matching criteria: above)."""
+    rows, _ = fidelity
+    row = next(r for r in rows if r["scene"] == "eevee_point.blend")
+    assert "EEVEE" in row["file_settings"]["engine"]
+    assert row["file_settings"]["sample_clamp_indirect"] == pytest.approx(0.05)
+    assert row["file_settings"]["use_denoising"] is True
+    assert row["file_settings"]["use_adaptive_sampling"] is True
+    assert row["blender"] == bpy.app.version_string
 
 
 def _stats(out: Path, scene: str, xml: Path, patched: Path) -> tuple[float, float]:

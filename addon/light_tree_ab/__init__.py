@@ -12,7 +12,7 @@ add-on (bl_info).
 bl_info = {
     "name": "Cycles Light Tree A/B",
     "author": "Light Tree A/B project",
-    "version": (0, 2, 0),
+    "version": (0, 3, 0),
     "blender": (4, 2, 0),
     "location": "Properties > Render > Sampling > Lights > Light Tree A/B",
     "description": "Toggle the patched Cycles' light tree energy variants, render through it "

@@ -1,5 +1,5 @@
-"""Blender from the command line inside the trixie root, optionally with Debian Python packages
-taken away: an overlay on /usr/lib/python3/dist-packages whose whiteouts delete the package's
+"""Blender from the command line inside the Debian root (trixie's Blender 4.3.2 or sid's 5.2.2),
+optionally with Debian Python packages taken away: an overlay on /usr/lib/python3/dist-packages whose whiteouts delete the package's
 files there, in a mount namespace of Blender's own. For that Blender the package is not
 installed (its modules are gone from the file system); the root itself is left as it was.
 """
@@ -14,7 +14,19 @@ from typing import Sequence
 
 DIST_PACKAGES = Path("/usr/lib/python3/dist-packages")
 HOME = Path(os.environ.get("HOME", "/tmp/home"))
-EXTENSION = HOME / ".config" / "blender" / "4.3" / "extensions" / "user_default" / "light_tree_ab"
+
+
+def _version() -> tuple[int, int]:
+    """The root's Blender, (major, minor): its configuration folder is named after it."""
+    first = subprocess.run(["blender", "--version"], capture_output=True, text=True,
+                           check=True).stdout.split("\n")[0]   # "Blender 5.2.2 LTS"
+    major, minor = first.split()[1].split(".")[:2]
+    return int(major), int(minor)
+
+
+VERSION = _version()
+CONFIG = f"{VERSION[0]}.{VERSION[1]}"   # ~/.config/blender/<this>/
+EXTENSION = HOME / ".config" / "blender" / CONFIG / "extensions" / "user_default" / "light_tree_ab"
 
 
 def package_entries(package: str) -> list[str]:

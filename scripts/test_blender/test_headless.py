@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from blender_cli import blender
+from blender_cli import CONFIG, blender
 from conftest import PROJECT, copy_blend
 
 AB_RENDER = PROJECT / "scripts" / "ab_render.py"
@@ -64,7 +64,7 @@ def test_legacy_zip_installs_and_renders(no_project_build, tmp_path):
         print("CHECK binary", properties.binary_path(bpy.context.scene.light_tree_ab))
         """)
     proc = blender(["-b", str(blend), "--python-expr", script], home=tmp_path / "home")
-    legacy = tmp_path / "home" / ".config" / "blender" / "4.3" / "scripts" / "addons"
+    legacy = tmp_path / "home" / ".config" / "blender" / CONFIG / "scripts" / "addons"
     assert f"CHECK binary {legacy / 'light_tree_ab' / 'cycles_bundle' / 'cycles'}" in \
         proc.stdout, proc.stdout[-3000:] + proc.stderr[-2000:]
     assert out.is_file() and out.stat().st_size > 1000
@@ -144,3 +144,122 @@ def test_addon_registers_without_numpy_openimageio_matplotlib(installed, tmp_pat
     assert "Traceback" not in text, text[-3000:]
     print("\n".join(reports))
     assert not Path("/tmp/ab-without-numpy").exists()
+
+
+# -- failures end the render, never Blender ------------------------------------------------
+_ALIVE = """
+import bpy
+sc = bpy.context.scene
+sc.render.engine = "LIGHT_TREE_AB"
+sc.render.resolution_percentage = 10
+for attempt in (1, 2):
+    try:
+        bpy.ops.render.render()
+    except RuntimeError:
+        pass
+    print("CHECK alive after F12", attempt, flush=True)
+"""
+
+
+def _our_lines(text: str) -> list[str]:
+    return [l for l in text.splitlines() if "Light Tree A/B:" in l and "exporting" not in l
+            and "rendering" not in l]
+
+
+def test_a_scene_the_exporter_refuses_ends_the_render_in_one_line(installed, tmp_path):
+    """No camera: F12 says so in one line, twice, and Blender carries on to a normal exit."""
+    blend = copy_blend("point", tmp_path)
+    script = "import bpy\nbpy.context.scene.camera = None\n" + _ALIVE
+    proc = blender(["-b", str(blend), "--python-expr", script])
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 0, text[-3000:]
+    assert "CHECK alive after F12 2" in text, text[-3000:]
+    lines = _our_lines(text)
+    assert len(lines) == 2 and all("has no camera" in l for l in lines), lines
+    assert "Traceback" not in text, text[-3000:]
+
+
+def test_a_bug_in_the_export_ends_the_render_not_blender(installed, tmp_path):
+    """An exception the add-on does not expect (here the AttributeError 5.x gave the old
+    exporter, injected): one line naming it, its traceback in the console, Blender alive."""
+    blend = copy_blend("figure1", tmp_path)
+    script = textwrap.dedent("""
+        import importlib
+        scene_export = importlib.import_module("bl_ext.user_default.light_tree_ab.export.scene")
+        def broken(depsgraph, path):
+            for inst in depsgraph.object_instances:   # fail inside the instance iteration
+                raise AttributeError("'CyclesMaterialSettings' object has no attribute 'x'")
+        scene_export.export_depsgraph = broken
+        """) + _ALIVE
+    proc = blender(["-b", str(blend), "--python-expr", script])
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 0, text[-3000:]
+    assert "CHECK alive after F12 2" in text, text[-3000:]
+    lines = _our_lines(text)
+    assert len(lines) == 2 and all("internal error AttributeError" in l for l in lines), lines
+    assert text.count("Traceback") == 2, text[-3000:]   # for the bug report, in the console
+
+
+# -- real files no one here wrote: F12 against the Blender's own Cycles --------------------
+REAL = Path(os.environ.get("LTAB_REAL_BLENDS", "/real-blends"))
+_F12_VS_STOCK = """
+import bpy, json, sys
+sys.path.insert(0, "/project/scripts")
+import fidelity   # its pinned settings: Cycles, CPU, no clamp, denoiser or adaptivity
+sc = bpy.context.scene
+out = {}
+fidelity.pin_settings(sc, 32)
+sc.render.resolution_percentage = fidelity._percentage(sc.render, 80)
+sc.render.image_settings.file_format = "OPEN_EXR"
+sc.render.use_compositing = False
+import importlib
+scene_export = importlib.import_module("bl_ext.user_default.light_tree_ab.export.scene")
+exported = scene_export.export_depsgraph(bpy.context.evaluated_depsgraph_get(), "/tmp/probe.xml")
+out["warnings"] = exported.warnings
+for engine in ("LIGHT_TREE_AB", "CYCLES"):
+    means = []
+    for seed in range(4):
+        sc.cycles.seed = seed
+        sc.render.engine = engine
+        sc.render.filepath = f"/tmp/real_{engine}_{seed}.exr"
+        bpy.ops.render.render(write_still=True)
+        img = bpy.data.images.load(sc.render.filepath)
+        px = list(img.pixels)
+        means.append(sum(px[i] for i in range(len(px)) if i % 4 != 3) / (len(px) * 3 / 4))
+        bpy.data.images.remove(img)
+    out[engine] = sum(means) / len(means)
+print("CHECK", json.dumps(out), flush=True)
+"""
+
+
+def _real_files() -> list[Path]:
+    index = REAL / "index.json"
+    if not index.is_file():
+        return []
+    names = ("ignis_lights", "bat_particles_emissive", "armory_area_light",
+             "gltf_gn_instances", "gltf_lamp_eevee_52", "gltf_vertex_colors_45")
+    paths = []
+    for name, entry in json.loads(index.read_text()).items():
+        if name in names:
+            # index.json has the host's paths; the cache is at /real-blends here.
+            host_cache = Path(entry["path"]).as_posix().split("/real-blends/", 1)[1]
+            paths.append(REAL / host_cache)
+    return paths
+
+
+@pytest.mark.parametrize("blend", _real_files(), ids=lambda p: p.stem)
+def test_f12_on_a_real_file_matches_this_blenders_cycles(installed, blend):
+    """F12 through the bundled binary at the defaults against this Blender's own Cycles, on
+    files other people made: mean within 1 % (4 seeds, 32 spp), where the export has nothing
+    to warn about (a warned-about file is the fidelity tests' case)."""
+    proc = blender(["-b", str(blend), "--python-expr", _F12_VS_STOCK], timeout=900)
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 0, text[-3000:]
+    line = next(l for l in text.splitlines() if l.startswith("CHECK "))
+    got = json.loads(line.removeprefix("CHECK "))
+    print(blend.stem, got)
+    if got["warnings"]:
+        pytest.skip(f"{blend.stem}: the export warns: {got['warnings'][0]}")
+    ours, stock = got["LIGHT_TREE_AB"], got["CYCLES"]
+    assert stock > 1e-3, got
+    assert abs(ours - stock) / stock < 0.01, got

@@ -351,3 +351,62 @@ out["images"] = [a.spaces.active.image.name for w in bpy.context.window_manager.
     assert _snapshot(out) == before, "the cancelled run changed the earlier results"
     assert "Light Tree A/B: A/B cancelled; the output folder keeps the earlier results" in \
         window.log.read_text()
+
+
+def test_f12_on_a_scene_the_exporter_refuses_keeps_blender_running(window, panel):
+    """No camera: F12 ends with the exporter's one line in Blender's report, the window and
+    the harness answer as before, and the next F12 (camera back) renders."""
+    window.py("s = bpy.context.scene\nbpy.app.driver_namespace['ltab_cam'] = s.camera.name\n"
+              "s.camera = None")
+    done = len([e for e in window.events() if e["event"] in ("render_complete", "render_cancel")])
+    window.key("F12", *_neutral(window))
+    window.wait_for(lambda: len([e for e in window.events() if e["event"] in
+                                 ("render_complete", "render_cancel")]) > done, 60, "F12's end")
+    time.sleep(1.0)
+    window.screenshot("window-f12-refused")
+    log = window.log.read_text()
+    assert "Light Tree A/B: scene 'Scene' has no camera" in log, log[-2000:]
+    assert "Traceback" not in log
+    state = _state(window)   # Blender answers
+    window.py("s = bpy.context.scene\n"
+              "s.camera = bpy.data.objects[bpy.app.driver_namespace['ltab_cam']]")
+    if state["windows"] > 1:
+        x, y, w, h = _x_window(window, "Blender Render")
+        window.key("Escape", x + w // 2, y + h // 2)
+        window.wait_for(lambda: _state(window)["windows"] == 1, 10, "the render window to close")
+    _f12(window, None, "F12 after the refused one")
+
+
+def test_the_panel_names_what_cycles_4_3_cannot_render(window, panel):
+    """A world sky in Blender 5's multiple-scattering model (4.3 has the single-scattering
+    one only): the panel lists it, naming the world and node, and F12 reports it too."""
+    if window.py("out['v'] = list(bpy.app.version)")["v"] < [5, 0]:
+        pytest.skip("Blender 4.x has nothing that 4.3 lacks to show")
+    window.py("""
+s = bpy.context.scene
+bpy.app.driver_namespace["ltab_world"] = s.world.name if s.world else ""
+w = s.world = bpy.data.worlds.new("Dusk")
+nodes = w.node_tree.nodes   # 5.x: a new world has its node tree
+sky = nodes.new("ShaderNodeTexSky")
+sky.name = "Dusk Sky"
+sky.sky_type = "MULTIPLE_SCATTERING"
+bg = next(n for n in nodes if n.bl_idname == "ShaderNodeBackground")
+w.node_tree.links.new(sky.outputs[0], bg.inputs["Color"])
+""")
+    window.settle()
+    time.sleep(0.5)
+    lines = window.py("out['lines'] = [l.text for l in "
+                      "bpy.context.window_manager.light_tree_ab_findings.lines]")["lines"]
+    window.show_render_properties(ADDON)
+    time.sleep(0.5)
+    window.screenshot("window-panel-findings")
+    assert any("node 'Dusk Sky'" in l and "MULTIPLE_SCATTERING" in l for l in lines), lines
+    window.py("""
+s = bpy.context.scene
+old = bpy.app.driver_namespace["ltab_world"]
+s.world = bpy.data.worlds[old] if old else None
+""")
+    window.settle()
+    assert not window.py("out['n'] = len(bpy.context.window_manager.light_tree_ab_findings"
+                         ".lines)")["n"]
+    panel.scan()

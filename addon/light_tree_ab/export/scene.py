@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from . import camera as camera_mod
-from . import lights, settings
+from . import compat, lights, settings
 from .context import ExportContext
 from .images import ImageFiles
 from .light_objects import export_light
@@ -45,7 +45,8 @@ class ExportResult:
 def _camera(ctx: ExportContext, depsgraph: Any, scene: Any, width: int, height: int) -> None:
     cam = scene.camera
     if cam is None:
-        raise ValueError(f"scene '{scene.name}' has no camera")
+        raise compat.Unsupported(f"scene '{scene.name}' has no camera: set one (Scene "
+                                 f"properties ▸ Camera) to render it")
     matrix, cam_attrs = camera_mod.camera(scene, cam.evaluated_get(depsgraph)
                                           if hasattr(cam, "evaluated_get") else cam,
                                           width, height, ctx.warn)
