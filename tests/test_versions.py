@@ -117,10 +117,11 @@ def _material_with(node_type: str) -> tuple[bpy.types.Material, bpy.types.Node]:
 
 
 def _changed(value):
+    """Another value, inside the setting's range (which may end at the neutral one)."""
     if isinstance(value, bool):
         return not value
     if isinstance(value, float):
-        return value + 0.5 if value else 100.0
+        return value * 0.5 if value else 100.0
     raise TypeError(value)
 
 
@@ -145,6 +146,8 @@ def _use(rule: compat.Rule):
         owner, label = bpy.data.objects["Plane"], "object 'Plane'"
     else:
         raise AssertionError(f"no scene for rules on {rule.struct}: add one here")
+    if rule.when_input:
+        next(s for s in owner.inputs if s.identifier == rule.when_input).default_value = 1.0
     if rule.prop.startswith("inputs."):
         ident = rule.prop.removeprefix("inputs.")
         socket = next((s for s in owner.inputs if s.identifier == ident), None)
@@ -191,6 +194,7 @@ def test_a_checked_rule_fires_where_the_scene_uses_it(rule, tmp_path):
 
 
 def test_a_scene_at_neutral_values_has_no_findings(tmp_path):
+    _empty_scene()
     _material_with("ShaderNodeBsdfPrincipled")
     assert compat.scene_findings(bpy.context.scene, bpy.context.view_layer) == []
     result = export_depsgraph(bpy.context.evaluated_depsgraph_get(), tmp_path / "scene.xml")

@@ -3,8 +3,8 @@
 Blender has it, for the fidelity test on each version (tests/test_fidelity.py): lights with
 exposure, a temperature and `normalize` off (4.5+), shadow terminator offsets (on the object
 since 4.5), a single-scattering sky with its aerosol (dust) density renamed in 5.0, a material
-whose use_nodes is off but whose node tree renders (5.0+: use_nodes is ignored), and the random
-walk that 5.2 calls legacy. Everything here must render as the version's own Cycles renders it.
+whose use_nodes is off but whose node tree renders (5.0+: use_nodes is ignored; for lights
+5.2+), and the random walk that 5.2 calls legacy. Everything here must render as the version's own Cycles renders it.
 
     python scripts/scenes/version_scene.py OUT.blend        (with the bpy module)
 """
@@ -105,6 +105,13 @@ def build() -> bpy.types.Scene:
         if kind == "AREA":
             light.shape, light.size, light.size_y = "RECTANGLE", 1.5, 0.8
         lights.append(_object(scene, kind.title(), light, loc, rot).data)
+    # A light's node tree: rendered with use_nodes on, and since 5.2 whatever use_nodes says.
+    spot = lights[1]
+    spot.use_nodes = True
+    emission = next(n for n in spot.node_tree.nodes if n.bl_idname == "ShaderNodeEmission")
+    emission.inputs["Strength"].default_value = 2.0
+    if bpy.app.version >= (5, 2):
+        spot.use_nodes = False
     if _has(lights[0], "exposure"):
         lights[0].exposure = 1.0                          # × 2
         lights[1].use_temperature, lights[1].temperature = True, 3200.0

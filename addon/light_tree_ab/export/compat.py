@@ -52,11 +52,14 @@ class Rule:
     when_item: Optional[str] = None
     # The node cannot be exported at all where the rule fires (its outputs are left open).
     drops_node: bool = False
+    # Only where this input of the node is linked or not zero (e.g. a subsurface method matters
+    # only with some subsurface weight).
+    when_input: Optional[str] = None
 
 
 def _setting(key: str, handling: str, note: str, neutral: Any = _UNSET,
              item: Optional[str] = None, when_item: Optional[str] = None,
-             drops_node: bool = False) -> Rule:
+             drops_node: bool = False, when_input: Optional[str] = None) -> Rule:
     """A rule checked at export on the struct and property its key names."""
     name = key.split(" (")[0]
     struct, _, prop = name.partition(".")
@@ -65,7 +68,7 @@ def _setting(key: str, handling: str, note: str, neutral: Any = _UNSET,
         prop = prop if kind == "properties" else f"inputs.{prop}"
     prop, _, key_item = prop.partition("=")
     return Rule(key, handling, note, struct, prop, neutral, item or key_item or None, when_item,
-                drops_node)
+                drops_node, when_input)
 
 
 _DEFAULT_ONLY = ("the default of new data only: a saved file keeps its value, which the exporter "
@@ -86,8 +89,9 @@ RULES: tuple[Rule, ...] = (
     *[Rule(f"{k}Light.normalize", EXACT, "written as the light's `normalize` socket, which "
            "Cycles 4.3 has (Blender 4.3 always set it on)") for k in ("Point", "Spot", "Sun",
                                                                     "Area")],
-    Rule("*Light.use_nodes (default)", EXACT, "lights get a node tree by default; the exporter "
-         "reads the tree where there is one, else an Emission of strength 1, as before"),
+    Rule("*Light.use_nodes (default)", EXACT, "since 5.2 a light always uses its node tree "
+         "(use_nodes is deprecated); the exporter reads the tree wherever there is one, else an "
+         "Emission of strength 1, as before (`uses_nodes()`)"),
     Rule("*Light.contact_shadow_*", NO_EFFECT, _EEVEE),
     Rule("*Light.shadow_buffer_bias", NO_EFFECT, _EEVEE),
     Rule("*Light.shadow_color", NO_EFFECT, _EEVEE),
@@ -243,9 +247,10 @@ RULES: tuple[Rule, ...] = (
          "5.0 (`node_property()`)"),
     Rule("ShaderNodeTexSky.properties.dust_density", EXACT, "renamed aerosol_density in 5.0"),
     *[_setting(f"ShaderNode{n}.properties.{p}=RANDOM_WALK", APPROXIMATE, "5.2's new random walk: "
-               "Cycles 4.3 renders its own (5.2's RANDOM_WALK_LEGACY)", when_item="RANDOM_WALK_LEGACY")
-      for n, p in (("BsdfPrincipled", "subsurface_method"),
-                   ("SubsurfaceScattering", "falloff"))],
+               "Cycles 4.3 renders its own (5.2's RANDOM_WALK_LEGACY)",
+               when_item="RANDOM_WALK_LEGACY", when_input=weight)
+      for n, p, weight in (("BsdfPrincipled", "subsurface_method", "Subsurface Weight"),
+                           ("SubsurfaceScattering", "falloff", None))],
     *[Rule(f"ShaderNode{n}.properties.{p}=RANDOM_WALK_LEGACY", EXACT, "Cycles 4.3's random walk "
            "(`cycles_enum_name()`)") for n, p in (("BsdfPrincipled", "subsurface_method"),
                                                  ("SubsurfaceScattering", "falloff"))],
@@ -300,6 +305,11 @@ def _differs(value: Any, neutral: Any) -> bool:
     return value != neutral
 
 
+def _input_used(node: Any, ident: str) -> bool:
+    sock = next((s for s in node.inputs if s.identifier == ident), None)
+    return sock is not None and (sock.is_linked or bool(sock.default_value))
+
+
 def findings(owner: Any) -> list[tuple[Rule, str]]:
     """The checked rules that fire on one datablock, settings struct or node: (rule, what)."""
     try:
@@ -308,6 +318,8 @@ def findings(owner: Any) -> list[tuple[Rule, str]]:
         return []
     out = []
     for rule in _CHECKED.get(struct, ()):
+        if rule.when_input and not _input_used(owner, rule.when_input):
+            continue
         if rule.prop.startswith("inputs."):
             ident = rule.prop[len("inputs."):]
             sock = next((s for s in owner.inputs if s.identifier == ident), None)
@@ -373,12 +385,14 @@ def shadow_terminator(ob: Any) -> tuple[float, float]:
 
 
 def uses_nodes(idblock: Any) -> bool:
-    """Whether a material or world renders its node tree. Since 5.0 it always does: use_nodes
-    is deprecated and ignored by Blender's sync, and versioning gives an older node-less
-    datablock a tree that reproduces it."""
+    """Whether a material, world or light renders its node tree. Materials and worlds always
+    do since 5.0, lights since 5.2: use_nodes is deprecated there and ignored by Blender's
+    sync, and versioning gives an older node-less datablock a tree that reproduces it."""
     if idblock.node_tree is None:
         return False
-    return blender_version() >= (5, 0) or bool(idblock.use_nodes)
+    since = (5, 2) if getattr(idblock, "type", None) in ("POINT", "SPOT", "SUN", "AREA") \
+        else (5, 0)
+    return blender_version() >= since or bool(idblock.use_nodes)
 
 
 def blender_version() -> tuple[int, int]:
@@ -471,9 +485,7 @@ def scene_findings(scene: Any, view_layer: Any) -> list[tuple[str, str]]:
         check(ob, f"object '{ob.name}'")
         if ob.type == "LIGHT":
             check(ob.data, f"light '{ob.data.name}'")
-            if ob.data.node_tree is not None and ob.data.use_nodes:
-                for node, path in _nodes(ob.data.node_tree, set()):
-                    check(node, f"light '{ob.data.name}': node '{path}'")
+            check_tree(ob.data, f"light '{ob.data.name}'")
         for slot in getattr(ob, "material_slots", ()):
             if slot.material is not None:
                 materials[slot.material.as_pointer()] = slot.material

@@ -70,7 +70,7 @@ class Shaders:
         name = self._name("light", light.name)
         compat.audit(light, f"light '{light.name}'", self.ctx.warn)
         compat.audit(light.cycles, f"light '{light.name}'", self.ctx.warn)
-        if light.use_nodes and light.node_tree:
+        if compat.uses_nodes(light):
             graph = self.graph_exporter(f"light '{light.name}'").export_tree(light.node_tree)
         else:
             graph = Graph([("emission", "emission", {"color": [1.0, 1.0, 1.0], "strength": 1.0})],
