@@ -59,8 +59,9 @@ venv: $(VENV)/.stamp
 
 # pytest (the series' GoogleTests, the exporter, the venv's bpy 4.3.0), the other Blender
 # versions, then the real Blenders.
+LTAB_CACHE ?= $(HOME)/.cache/light-tree-ab
 test: build venv
-	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) -m pytest -q tests
+	LTAB_BUILD_DIR=$(BUILD_DIR) LTAB_STOCK_CACHE=$(LTAB_CACHE)/fidelity-stock $(PY) -m pytest -q tests
 	$(MAKE) test-versions
 	$(MAKE) test-blender
 

@@ -90,12 +90,12 @@ def main(argv: list[str]) -> int:
             bpy.context.scene.render.resolution_percentage = args.percentage
         source = Path(bpy.data.filepath).name if bpy.data.filepath else "untitled"
         out = args.out or runner.REPO_ROOT / "results" / "ab" / Path(source).stem
-        done = ab_blend.run(bpy.context.evaluated_depsgraph_get(), out, requested,
+        done = ab_blend.run(bpy.context.scene, out, requested,
                             args.samples, args.seeds, args.reference_samples, binary, source,
                             progress=lambda p: print(f"ab_render: [{p.done}/{p.total}] {p.text}",
                                                      flush=True))
     except Exception as e:  # noqa: BLE001  (one line and status 1; a bug's traceback too)
-        print(f"ab_render: error: {errors.one_line(e, 'ab_render')}", file=sys.stderr)
+        print(f"ab_render: error: {errors.one_line(e)}", file=sys.stderr)
         return 1
     for line in done.headline:
         print(f"ab_render: {line}")

@@ -53,6 +53,9 @@ def _sockets(text: str, node: dict) -> None:
             # OSL_INTERNAL: linked by default only under OSL; the exporter's renders are SVM.
             if "SocketType::LINK_" in flags and "OSL_INTERNAL" not in flags:
                 node["default_linked"].append(ident)
+                # Generated coordinates: a mesh's texture space, which the XML cannot carry.
+                if "LINK_TEXTURE_GENERATED" in flags:
+                    node["generated_linked"].append(ident)
         elif kind == "OUT_":
             node["outputs"][ui] = ident
         else:
@@ -94,7 +97,8 @@ def generate(src: Path) -> dict:
         if not add:
             continue
         node = {"inputs": {}, "outputs": {}, "params": {},
-                "spatially_varying": m.group(1) in varying, "default_linked": []}
+                "spatially_varying": m.group(1) in varying, "default_linked": [],
+                "generated_linked": []}
         if "TEXTURE_MAPPING_DEFINE(" in body:
             _sockets(tex_mapping, node)
         _sockets(body, node)
@@ -119,7 +123,8 @@ def main(argv: list[str]) -> int:
             'NODES[xml_type] = {"inputs": {ui_name: (identifier, type)}, "outputs": {ui_name: '
             'identifier},\n"params": {identifier: (type, enum values or None)}, '
             '"spatially_varying": bool,\n"default_linked": [identifiers of inputs Cycles links to '
-            'default coordinates when unlinked]}\n"""\n\nNODES = '
+            'default coordinates when unlinked],\n"generated_linked": [those of them linked to '
+            'Generated texture coordinates]}\n"""\n\nNODES = '
             + pprint.pformat(nodes, width=100) + "\n")
     sys.path.insert(0, str(REPO / "addon"))
     from light_tree_ab.export.xml_writer import write_text_atomic

@@ -336,7 +336,10 @@ def test_a_world_texture_with_its_vector_unlinked_varies_in_space(scene, tmp_pat
         tree.links.new(tex.outputs["Color"], bg.inputs["Color"])
     elif world != "constant":
         tex = tree.nodes.new("ShaderNodeTexSky")
-        tex.sky_type, tex.sun_disc = "NISHITA", world == "nishita_sun_disc"
+        items = {i.identifier for i in tex.bl_rna.properties["sky_type"].enum_items}
+        # 4.3's Nishita sky is 5.0's single-scattering one (export/compat.py).
+        tex.sky_type = "SINGLE_SCATTERING" if "SINGLE_SCATTERING" in items else "NISHITA"
+        tex.sun_disc = world == "nishita_sun_disc"
         assert tex.inputs[0].enabled == (world == "nishita_generated")
         if world == "nishita_generated":
             coord = tree.nodes.new("ShaderNodeTexCoord")

@@ -148,6 +148,10 @@ def _use(rule: compat.Rule):
         raise AssertionError(f"no scene for rules on {rule.struct}: add one here")
     if rule.when_input:
         next(s for s in owner.inputs if s.identifier == rule.when_input).default_value = 1.0
+    if rule.when_prop:
+        setattr(owner, rule.when_prop, True)
+    if rule.since and tuple(bpy.app.version[:2]) < rule.since:
+        return None
     if rule.prop.startswith("inputs."):
         ident = rule.prop.removeprefix("inputs.")
         socket = next((s for s in owner.inputs if s.identifier == ident), None)
@@ -172,7 +176,7 @@ def _use(rule: compat.Rule):
     return label
 
 
-CHECKED = [r for r in compat.RULES if r.prop is not None]
+CHECKED = [r for r in compat.RULES + compat.BEHAVIOUR if r.prop is not None]
 
 
 @pytest.mark.parametrize("rule", CHECKED, ids=[r.key for r in CHECKED])

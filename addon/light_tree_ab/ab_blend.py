@@ -105,7 +105,13 @@ def render(exported: Any, staging: Staging, requested: dict[str, list[str]], sam
                     report.console_lines(data), data["headline"])
 
 
-def run(depsgraph: Any, out: Path, requested: dict[str, list[str]], samples: int, seeds: int,
+def export_for_render(scene: Any, staging: Staging) -> Any:
+    """The scene as a final render evaluates it (render_depsgraph.py), written into staging."""
+    from . import render_depsgraph
+    return render_depsgraph.export(scene, lambda depsgraph: export_scene(depsgraph, staging))
+
+
+def run(scene: Any, out: Path, requested: dict[str, list[str]], samples: int, seeds: int,
         reference_samples: int, binary: Path, source: str,
         progress: Optional[Callable[[Progress], None]] = None,
         cancel: Optional[Callable[[], bool]] = None) -> ABOutput:
@@ -113,7 +119,7 @@ def run(depsgraph: Any, out: Path, requested: dict[str, list[str]], samples: int
     runner.check_binary(binary)
     staging = Staging(out)
     try:
-        exported = export_scene(depsgraph, staging)
+        exported = export_for_render(scene, staging)
         return render(exported, staging, requested, samples, seeds, reference_samples, binary,
                       source, progress, cancel)
     finally:

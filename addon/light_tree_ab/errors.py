@@ -16,11 +16,11 @@ from .runner import RenderError
 EXPECTED = (RenderError, ValueError, OSError, ImportError)
 
 
-def one_line(error: BaseException, what: str = "Light Tree A/B") -> str:
+def one_line(error: BaseException) -> str:
     """The message to show; an unexpected error's traceback is printed to the console."""
     if isinstance(error, EXPECTED):
         return str(error) or type(error).__name__
     traceback.print_exception(type(error), error, error.__traceback__)
     text = str(error).strip().splitlines()[0] if str(error).strip() else ""
-    return (f"{what}: internal error {type(error).__name__}"
-            + (f": {text}" if text else "") + " (traceback in the console)")
+    return (f"internal error {type(error).__name__}" + (f": {text}" if text else "")
+            + " (traceback in the console)")

@@ -54,7 +54,7 @@ class LIGHTTREEAB_OT_render_ab(bpy.types.Operator):
                 Path(bpy.data.filepath).name or "untitled")
         staging = ab_blend.Staging(out)
         try:
-            exported = ab_blend.export_scene(context.evaluated_depsgraph_get(), staging)
+            exported = ab_blend.export_for_render(context.scene, staging)
         except BaseException:
             staging.discard()
             raise

@@ -85,8 +85,13 @@ def build_table(dumps: dict[str, dict]) -> tuple[list[dict], list[str]]:
     for version, dump in dumps.items():
         if version == BASE:
             continue
+        older = _version_key(version) < _version_key(BASE)
         for key, change in differences(dumps[BASE], dump).items():
             row = rows.setdefault(key, {"key": key, "changes": {}, "rule": compat.rule_for(key)})
+            if older:   # an older version: what it has that 4.3 dropped, or lacks
+                change = {"added": "only here", "removed": "not yet", "item added": "only here",
+                          "item removed": "not yet", "node added": "only here",
+                          "node removed": "not yet"}.get(change, change)
             row["changes"][version] = change
     missing = sorted(k for k, r in rows.items() if r["rule"] is None)
     return [rows[k] for k in sorted(rows)], missing
@@ -129,6 +134,13 @@ def render(rows: list[dict], dumps: dict[str, dict]) -> str:
         rule = r["rule"]
         lines.append(f"| `{r['key']}` | " + " | ".join(c.replace("|", "\\|") for c in cells)
                      + f" | {rule.handling} | {rule.note} |")
+    lines += ["", "## Changes of behaviour that the RNA does not show", "",
+              "The same setting rendered differently by a version's own Cycles than by Cycles "
+              "4.3 (found by the fidelity tests, `compat.BEHAVIOUR`):", "",
+              "| setting | versions | handling | what the exporter does |", "|---|---|---|---|"]
+    for rule in compat.BEHAVIOUR:
+        lines.append(f"| `{rule.key}` | {rule.since[0]}.{rule.since[1]} and later | "
+                     f"{rule.handling} | {rule.note} |")
     return "\n".join(lines) + "\n"
 
 

@@ -27,7 +27,9 @@ done
 tests=(tests/test_versions.py tests/test_export.py tests/test_export_nodes.py tests/test_fidelity.py
        tests/test_real_blends.py)
 real=$cache/real-blends
-mkdir -p "$real"
+# fidelity.py's stock renders, reused on warm runs (the patched side is always rendered).
+stock=${LTAB_STOCK_CACHE:-$cache/fidelity-stock}
+mkdir -p "$real" "$stock"
 
 status=0
 for v in "${versions[@]}"; do
@@ -36,12 +38,13 @@ for v in "${versions[@]}"; do
   echo "test_matrix: Blender $v (bpy $v, Python $python, $where)" >&2
   venv=$("$here/scripts/blender_versions/venv.sh" "$v" | tail -n1)
   if [ "$where" = host ]; then
-    (cd "$here" && LTAB_BUILD_DIR=$build LTAB_REAL_BLENDS=$real \
+    (cd "$here" && LTAB_BUILD_DIR=$build LTAB_REAL_BLENDS=$real LTAB_STOCK_CACHE=$stock \
       "$venv/bin/python" -m pytest -q -p no:cacheprovider "${tests[@]}" "${pytest_args[@]}") || status=1
   else
     bundle=$build/bundle/cycles_bundle
     [ -x "$bundle/cycles" ] || die "no $bundle/cycles (run \`make bundle\`)"
     "$here/scripts/in_root.sh" trixie --ro-bind "$build" /host-build --ro-bind "$real" /real-blends \
+      --bind "$stock" /stock-cache --env LTAB_STOCK_CACHE=/stock-cache \
       --env LTAB_BUILD_DIR=/host-build --env LTAB_CYCLES_BINARY=/host-build/bundle/cycles_bundle/cycles \
       --env LTAB_REAL_BLENDS=/real-blends -- \
       /bin/bash -c 'cd /project && exec "$@"' _ "/opt/ltab/bpy-$v/bin/python" -m pytest -q \

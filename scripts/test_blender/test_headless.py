@@ -162,21 +162,44 @@ for attempt in (1, 2):
 
 
 def _our_lines(text: str) -> list[str]:
-    return [l for l in text.splitlines() if "Light Tree A/B:" in l and "exporting" not in l
-            and "rendering" not in l]
+    """What the engine printed to the console (its report is Blender's "Error: …" beside)."""
+    return [l for l in text.splitlines() if l.startswith("Light Tree A/B: ")]
 
 
 def test_a_scene_the_exporter_refuses_ends_the_render_in_one_line(installed, tmp_path):
-    """No camera: F12 says so in one line, twice, and Blender carries on to a normal exit."""
+    """A custom (OSL) camera, which Cycles 4.3.2 cannot render (Blender 4.5+): F12 says so in
+    one line, twice, and Blender carries on to a normal exit."""
+    probe = blender(["-b", "--factory-startup", "--python-expr",
+                     "import bpy; print('CHECK custom', 'CUSTOM' in {i.identifier for i in "
+                     "bpy.types.Camera.bl_rna.properties['type'].enum_items})"])
+    if "CHECK custom True" not in probe.stdout:
+        pytest.skip("this Blender has no custom camera: nothing the exporter refuses")
     blend = copy_blend("point", tmp_path)
-    script = "import bpy\nbpy.context.scene.camera = None\n" + _ALIVE
+    script = "import bpy\nbpy.context.scene.camera.data.type = 'CUSTOM'\n" + _ALIVE
     proc = blender(["-b", str(blend), "--python-expr", script])
     text = proc.stdout + proc.stderr
-    assert proc.returncode == 0, text[-3000:]
     assert "CHECK alive after F12 2" in text, text[-3000:]
+    assert "Blender quit" in text, text[-3000:]
     lines = _our_lines(text)
-    assert len(lines) == 2 and all("has no camera" in l for l in lines), lines
+    assert len(lines) == 2 and all("custom (OSL) camera" in l for l in lines), lines
     assert "Traceback" not in text, text[-3000:]
+
+
+def test_ab_render_refuses_a_scene_without_a_camera_in_one_line(installed, tmp_path):
+    blend = copy_blend("point", tmp_path)
+    fixed = tmp_path / "no_camera.blend"
+    blender(["-b", str(blend), "--python-expr",
+             f"import bpy\nbpy.context.scene.camera = None\n"
+             f"bpy.ops.wm.save_as_mainfile(filepath={str(fixed)!r})"])
+    out = tmp_path / "ab"
+    proc = blender(["-b", str(fixed), "-P", str(AB_RENDER), "--", *FAST, "--out", str(out)])
+    text = proc.stdout + proc.stderr
+    assert proc.returncode == 1, text[-3000:]
+    ours = [l for l in text.splitlines() if l.startswith("ab_render:")]
+    assert ours == ["ab_render: error: scene 'Scene' has no camera: set one (Scene properties "
+                    "▸ Camera) to render it"], ours
+    assert "Traceback" not in text
+    assert not out.exists() or not any(out.iterdir()), list(out.iterdir())
 
 
 def test_a_bug_in_the_export_ends_the_render_not_blender(installed, tmp_path):
@@ -193,8 +216,8 @@ def test_a_bug_in_the_export_ends_the_render_not_blender(installed, tmp_path):
         """) + _ALIVE
     proc = blender(["-b", str(blend), "--python-expr", script])
     text = proc.stdout + proc.stderr
-    assert proc.returncode == 0, text[-3000:]
     assert "CHECK alive after F12 2" in text, text[-3000:]
+    assert "Blender quit" in text, text[-3000:]
     lines = _our_lines(text)
     assert len(lines) == 2 and all("internal error AttributeError" in l for l in lines), lines
     assert text.count("Traceback") == 2, text[-3000:]   # for the bug report, in the console

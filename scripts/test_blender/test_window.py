@@ -353,28 +353,39 @@ out["images"] = [a.spaces.active.image.name for w in bpy.context.window_manager.
         window.log.read_text()
 
 
-def test_f12_on_a_scene_the_exporter_refuses_keeps_blender_running(window, panel):
-    """No camera: F12 ends with the exporter's one line in Blender's report, the window and
-    the harness answer as before, and the next F12 (camera back) renders."""
-    window.py("s = bpy.context.scene\nbpy.app.driver_namespace['ltab_cam'] = s.camera.name\n"
-              "s.camera = None")
+def test_f12_that_fails_keeps_blender_running(window, panel):
+    """An exporter bug (the AttributeError 5.x gave the old exporter, injected): F12 ends with
+    one line in Blender's report and the console, the window and the harness answer as before,
+    and the next F12 (the exporter back) renders."""
+    window.py(f"""
+import importlib
+m = importlib.import_module("{ADDON}.export.scene")
+bpy.app.driver_namespace["ltab_export"] = m.export_depsgraph
+def broken(depsgraph, path):
+    for inst in depsgraph.object_instances:
+        raise AttributeError("'CyclesMaterialSettings' object has no attribute 'x'")
+m.export_depsgraph = broken
+""")
     done = len([e for e in window.events() if e["event"] in ("render_complete", "render_cancel")])
     window.key("F12", *_neutral(window))
     window.wait_for(lambda: len([e for e in window.events() if e["event"] in
                                  ("render_complete", "render_cancel")]) > done, 60, "F12's end")
     time.sleep(1.0)
-    window.screenshot("window-f12-refused")
+    window.screenshot("window-f12-failed")
     log = window.log.read_text()
-    assert "Light Tree A/B: scene 'Scene' has no camera" in log, log[-2000:]
-    assert "Traceback" not in log
+    assert "Light Tree A/B: internal error AttributeError: 'CyclesMaterialSettings' object has " \
+        "no attribute 'x' (traceback in the console)" in log, log[-2000:]
     state = _state(window)   # Blender answers
-    window.py("s = bpy.context.scene\n"
-              "s.camera = bpy.data.objects[bpy.app.driver_namespace['ltab_cam']]")
+    window.py(f"""
+import importlib
+importlib.import_module("{ADDON}.export.scene").export_depsgraph = \
+    bpy.app.driver_namespace["ltab_export"]
+""")
     if state["windows"] > 1:
         x, y, w, h = _x_window(window, "Blender Render")
         window.key("Escape", x + w // 2, y + h // 2)
         window.wait_for(lambda: _state(window)["windows"] == 1, 10, "the render window to close")
-    _f12(window, None, "F12 after the refused one")
+    _f12(window, None, "F12 after the failed one")
 
 
 def test_the_panel_names_what_cycles_4_3_cannot_render(window, panel):

@@ -55,6 +55,10 @@ class Rule:
     # Only where this input of the node is linked or not zero (e.g. a subsurface method matters
     # only with some subsurface weight).
     when_input: Optional[str] = None
+    # Only where this boolean property is on, and only in this Blender version and later (a
+    # change of behaviour that the RNA does not show: BEHAVIOUR below).
+    when_prop: Optional[str] = None
+    since: Optional[tuple[int, int]] = None
 
 
 def _setting(key: str, handling: str, note: str, neutral: Any = _UNSET,
@@ -260,6 +264,19 @@ RULES: tuple[Rule, ...] = (
 )
 
 
+# Changes of behaviour without an RNA difference: the same settings that a version's own Cycles
+# renders differently from Cycles 4.3 (found by the fidelity tests; rna_table.py lists them
+# apart). Checked like RULES.
+BEHAVIOUR: tuple[Rule, ...] = (
+    *[Rule(f"ShaderNodeTexSky.sky_type={sky} with sun_disc (5.0+)", APPROXIMATE,
+           "Blender 5.0+'s Cycles also lights the scene by a Sun disc this sky model does not "
+           "draw (its check was lost in 10d4bb7ce): objects come out about 2 % brighter there "
+           "than in Cycles 4.3.2, which leaves the disc out",
+           "ShaderNodeTexSky", "sky_type", item=sky, when_prop="sun_disc", since=(5, 0))
+      for sky in ("PREETHAM", "HOSEK_WILKIE")],
+)
+
+
 def rule_for(key: str) -> Optional[Rule]:
     """The first rule whose pattern matches a difference key (rna_table.py's)."""
     for rule in RULES:
@@ -281,7 +298,7 @@ def _braces(pattern: str) -> list[str]:
 
 def _checked() -> dict[str, list[Rule]]:
     out: dict[str, list[Rule]] = {}
-    for rule in RULES:
+    for rule in RULES + BEHAVIOUR:
         if rule.prop is not None:
             for struct in _braces(rule.struct):
                 out.setdefault(struct, []).append(rule)
@@ -319,6 +336,10 @@ def findings(owner: Any) -> list[tuple[Rule, str]]:
     out = []
     for rule in _CHECKED.get(struct, ()):
         if rule.when_input and not _input_used(owner, rule.when_input):
+            continue
+        if rule.when_prop and not getattr(owner, rule.when_prop, False):
+            continue
+        if rule.since and blender_version() < rule.since:
             continue
         if rule.prop.startswith("inputs."):
             ident = rule.prop[len("inputs."):]

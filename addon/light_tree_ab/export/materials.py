@@ -61,6 +61,11 @@ class Shaders:
         self.ctx.doc.shader(name, graph.nodes, graph.links, **attrs)
         self._shaders[key] = (name, graph)
         compat.volume_warning(graph, label, self.ctx.warn)
+        if graph.reads_generated and any(dst == "output surface" for _, dst in graph.links):
+            # svm_node_attr: without ATTR_STD_GENERATED Cycles reads object coordinates.
+            self.ctx.warn(f"{label}: reads Generated texture coordinates (Texture Coordinate ▸ "
+                          f"Generated, or a texture's unlinked Vector); the XML carries no "
+                          f"texture space, so Cycles 4.3.2 reads object coordinates instead")
         return name
 
     def light(self, light: Any) -> str:

@@ -55,13 +55,47 @@ def _object_transform(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:
         attrs["ob_tfm"] = [c for row in ex.matrix(b_node.object) for c in row]
 
 
+# What the XML reader reads of a mesh besides positions (app/cycles_xml.cpp, xml_read_mesh):
+# vertex normals, one UV map and its tangents. Any other attribute a node asks for reads zero.
+_MESH_ATTRIBUTES_WRITTEN = "positions, normals and the active UV map"
+
+
+def _is_uv_map(name: str) -> bool:
+    import bpy   # here: the rest of the module works on the nodes it is given
+    return any(name in m.uv_layers for m in bpy.data.meshes)
+
+
+def _named_uv_map(b_node: Any, name: str, ex: Any) -> None:
+    """A node that names a UV map. The XML carries one UV map per mesh, its active render one,
+    under Cycles' standard UV name (geometry.mesh_parts): the node reads that map, which is the
+    one it names on every mesh where the named map is the active render one."""
+    import bpy
+    other = sorted(m.name for m in bpy.data.meshes
+                   if name in m.uv_layers and not m.uv_layers[name].active_render)
+    if other:
+        ex.warn(f"node '{b_node.name}': UV map '{name}' is not the active render UV map of "
+                f"mesh '{other[0]}'" + (f" and {len(other) - 1} more" if len(other) > 1 else "")
+                + "; the XML carries only that one, which the node reads instead")
+
+
 def _attribute(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:
     # blender_attribute_name_add_type(): object/instancer/view-layer attributes get a prefix
-    # the XML reader has no way to fill; geometry attributes work as named.
+    # the XML reader has no way to fill; a geometry attribute would need the mesh to carry it.
     attrs["attribute"] = b_node.attribute_name
     if b_node.attribute_type != "GEOMETRY":
         ex.warn(f"node '{b_node.name}': {b_node.attribute_type.lower()} attributes are not "
                 f"exported; it reads zero")
+    elif _is_uv_map(b_node.attribute_name):
+        attrs["attribute"] = "uv"   # Attribute::standard_name(ATTR_STD_UV), the exported map
+        _named_uv_map(b_node, b_node.attribute_name, ex)
+    else:
+        ex.warn(f"node '{b_node.name}': mesh attribute '{b_node.attribute_name}' is not "
+                f"exported (the XML has {_MESH_ATTRIBUTES_WRITTEN}); it reads zero")
+
+
+def _vertex_color(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:
+    ex.warn(f"node '{b_node.name}': colour attribute '{b_node.layer_name or 'the active one'}' "
+            f"is not exported (the XML has {_MESH_ATTRIBUTES_WRITTEN}); it reads zero")
 
 
 def _image(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:
@@ -90,13 +124,26 @@ def _colorspace(image: Any, node: str, ex: Any) -> str:
 
 
 def _uv_map(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:
-    if not b_node.uv_map:
-        attrs.pop("attribute", None)
+    """UV Map and Normal Map (its tangents): the mesh's exported UV map, named or not."""
+    attrs.pop("attribute", None)
+    if b_node.uv_map:
+        _named_uv_map(b_node, b_node.uv_map, ex)
+
+
+def _normal_map(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:
+    # A tangent-space map needs the tangents' signs (ATTR_STD_UV_TANGENT_SIGN), which the XML
+    # reader has no way to read; without them svm_node_normal_map leaves the normal as it is.
+    _uv_map(b_node, xml_type, attrs, ex)
+    if b_node.space == "TANGENT":
+        ex.warn(f"node '{b_node.name}': a tangent-space normal map needs tangent signs, which "
+                f"the XML reader cannot read; the normal is left unperturbed")
 
 
 _SETTINGS = {"color": _rgb, "value": _value, "normal": _normal, "sky_texture": _sun_direction,
              "rgb_ramp": _ramp, "texture_coordinate": _object_transform, "attribute": _attribute,
-             "image_texture": _image, "environment_texture": _image, "uvmap": _uv_map}
+             "vertex_color": _vertex_color,
+             "image_texture": _image, "environment_texture": _image, "uvmap": _uv_map,
+             "normal_map": _normal_map}
 
 
 def special_settings(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:

@@ -57,6 +57,12 @@ def _camera(ctx: ExportContext, depsgraph: Any, scene: Any, width: int, height: 
         ctx.warn("camera/distance culling is not exported; culled objects are rendered")
 
 
+def _has_hair_strands(ob: Any) -> bool:
+    """object_has_particle_hair(): a hair particle system rendered as strands."""
+    return any(ps.settings.type == "HAIR" and ps.settings.render_type == "PATH"
+               for ps in getattr(ob, "particle_systems", ()))
+
+
 def export_depsgraph(depsgraph: Any, path: os.PathLike | str) -> ExportResult:
     """Write the scene of an evaluated depsgraph as Cycles XML at `path` (atomically)."""
     path = Path(path)
@@ -72,6 +78,13 @@ def export_depsgraph(depsgraph: Any, path: os.PathLike | str) -> ExportResult:
     use_portal = False
     for inst in depsgraph.object_instances:
         ob = inst.object
+        if inst.show_particles and _has_hair_strands(ob):
+            ctx.warn(f"object '{ob.name}': hair strands of its particle systems are not "
+                     f"exported (the XML exporter writes meshes only)")
+        # sync_objects(): only what the instance shows of itself (an emitter whose particle
+        # settings hide it, "Show Emitter" off, is not rendered).
+        if not inst.show_self:
+            continue
         if ob.type == "LIGHT":
             if ob.data.type in lights.LIGHT_TYPES:
                 use_portal |= export_light(ctx, shaders, inst, ob)

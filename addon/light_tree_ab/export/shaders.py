@@ -42,6 +42,9 @@ class Graph:
     # Emission node's colour or strength linked from a texture or a spatially varying node, or a
     # Principled BSDF's emission; `exact` evaluates it per triangle.
     emission_varies: bool = False
+    # Reads Generated texture coordinates (Texture Coordinate ▸ Generated, or an input Cycles
+    # links to them when unlinked): a mesh's texture space, which the XML cannot carry.
+    reads_generated: bool = False
 
 
 class ShaderGraphExporter:
@@ -124,6 +127,9 @@ class ShaderGraphExporter:
         xml_type = self._types[name]
         socket = match_output(NODES[xml_type]["outputs"], b_output.identifier,
                               b_node.bl_idname == "ShaderNodeMix")
+        if xml_type == "texture_coordinate" and socket == "generated" and \
+                not getattr(b_node, "from_instancer", False):
+            self.graph.reads_generated = True
         if socket is None:
             self.warn(f"node '{b_node.name}': output '{b_output.name}' has no Cycles "
                       f"counterpart; its link is not exported")
@@ -169,6 +175,8 @@ class ShaderGraphExporter:
         linked = {dst for _, dst in self.graph.links}
         self.graph.spatially_varying |= any(f"{name} {ident}" not in linked
                                             for ident in spec["default_linked"])
+        self.graph.reads_generated |= any(f"{name} {ident}" not in linked
+                                          for ident in spec["generated_linked"])
         _note_emission(self.graph, name, xml_type, attrs)
         return name
 
