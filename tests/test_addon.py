@@ -225,10 +225,11 @@ def test_render_ab_from_a_script_writes_the_report(tmp_path, patched):
 # The package's modules, by when the add-on loads them: registering (the panel, the engine, the
 # operators and what they import), and on demand: F12 exports the scene (export/), Render A/B
 # also renders, compares and reports. Every file of the package is one of them (no fixtures).
-AT_REGISTER = {"", "background_job", "engine", "enum_numbers", "export", "export.xml_writer",
-               "locate", "operators", "optional_imports", "preferences", "properties", "runner",
-               "ui", "variants"}
-ON_DEMAND = {"ab", "ab_blend", "baselines", "compare", "figures", "report", "export.camera",
+AT_REGISTER = {"", "background_job", "engine", "enum_numbers", "errors", "export",
+               "export.compat", "export.xml_writer", "findings", "locate", "operators",
+               "optional_imports", "preferences", "properties", "runner", "ui", "variants"}
+ON_DEMAND = {"ab", "ab_blend", "baselines", "compare", "figures", "report", "render_depsgraph",
+             "export.camera",
              "export.context", "export.cycles_nodes", "export.geometry", "export.images",
              "export.light_objects", "export.lights", "export.materials", "export.mesh_objects",
              "export.node_settings", "export.node_types", "export.scene", "export.settings",

@@ -222,3 +222,20 @@ def test_atomic_writes_get_the_users_umask_and_replace_whole(tmp_path, umask):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["picture.png", "report.md"]
     with pytest.raises(FileNotFoundError):
         write_text_atomic(tmp_path / "no-such-folder" / "x.md", "text")
+
+
+def test_an_error_is_one_line_and_a_bug_names_its_exception(capsys):
+    """errors.one_line(): an expected failure says its own line; anything else is named as an
+    internal error, its traceback on stderr (the console), so a render never ends silently."""
+    from light_tree_ab import errors, runner
+    assert errors.one_line(runner.RenderError("cycles exited with status 1")) == \
+        "cycles exited with status 1"
+    assert errors.one_line(ValueError("scene 'S' has no camera")) == "scene 'S' has no camera"
+    assert capsys.readouterr().err == ""
+    try:
+        {}["homogeneous_volume"]
+    except KeyError as e:
+        line = errors.one_line(e)
+    assert line == "internal error KeyError: 'homogeneous_volume' (traceback in the console)"
+    err = capsys.readouterr().err
+    assert err.startswith("Traceback") and "KeyError" in err
