@@ -35,7 +35,7 @@ PERCENTAGE = 30     # the scenes are 320×240: 96×72 here
 BLENDS = sorted((REPO / "blend_files").glob("*.blend"))
 
 
-def _made_here(folder: Path) -> list[Path]:
+def _made_here(folder: Path, point: Path) -> list[Path]:
     """The two scenes this version makes: version_scene.blend, and point.blend saved for
     EEVEE with the sample clamp, denoising and adaptive sampling on (eevee_point.blend)."""
     version_scene = folder / "version_scene.blend"
@@ -45,7 +45,7 @@ def _made_here(folder: Path) -> list[Path]:
     eevee = folder / "eevee_point.blend"
     script = f"""
 import bpy
-bpy.ops.wm.open_mainfile(filepath={str(REPO / "blend_files" / "point.blend")!r})
+bpy.ops.wm.open_mainfile(filepath={str(point)!r})
 s = bpy.context.scene
 s.render.engine = next(i.identifier for i in s.render.bl_rna.properties["engine"].enum_items
                        if "EEVEE" in i.identifier)
@@ -59,10 +59,23 @@ bpy.ops.wm.save_as_mainfile(filepath={str(eevee)!r})
     return [version_scene, eevee]
 
 
+def _suite(folder: Path) -> list[Path]:
+    """blend_files/ (saved by 4.3.0), or, for an older Blender, which reads a newer file with a
+    loss of data ("File written by newer Blender binary"), the same suite made by this one."""
+    if bpy.app.version >= (4, 3, 0):
+        return BLENDS
+    proc = subprocess.run([sys.executable, str(REPO / "scripts" / "make_scenes.py"), "--out",
+                           str(folder)], capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return [folder / b.name for b in BLENDS]
+
+
 @pytest.fixture(scope="module")
 def fidelity(tmp_path_factory, patched) -> tuple[list[dict], Path]:
     out = tmp_path_factory.mktemp("fidelity")
-    blends = BLENDS + _made_here(tmp_path_factory.mktemp("made"))
+    suite = _suite(tmp_path_factory.mktemp("suite"))
+    point = next(b for b in suite if b.name == "point.blend")
+    blends = suite + _made_here(tmp_path_factory.mktemp("made"), point)
     proc = subprocess.run([sys.executable, str(REPO / "scripts" / "fidelity.py"),
                            *map(str, blends), "--seeds", str(SEEDS), "--samples", str(SAMPLES),
                            "--percentage", str(PERCENTAGE), "--out", str(out),

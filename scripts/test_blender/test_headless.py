@@ -255,7 +255,13 @@ print("CHECK", json.dumps(out), flush=True)
 """
 
 
+def _blender_version() -> tuple[int, int]:
+    from blender_cli import VERSION
+    return VERSION
+
+
 def _real_files() -> list[Path]:
+    """Files others made, that this Blender can open (4.x cannot read a 5.x file)."""
     index = REAL / "index.json"
     if not index.is_file():
         return []
@@ -263,7 +269,8 @@ def _real_files() -> list[Path]:
              "gltf_gn_instances", "gltf_lamp_eevee_52", "gltf_vertex_colors_45")
     paths = []
     for name, entry in json.loads(index.read_text()).items():
-        if name in names:
+        saved_by = tuple(int(x) for x in entry["saved_by"].split("."))
+        if name in names and saved_by <= _blender_version():
             # index.json has the host's paths; the cache is at /real-blends here.
             host_cache = Path(entry["path"]).as_posix().split("/real-blends/", 1)[1]
             paths.append(REAL / host_cache)

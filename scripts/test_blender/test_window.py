@@ -359,6 +359,7 @@ def test_f12_that_fails_keeps_blender_running(window, panel):
     and the next F12 (the exporter back) renders."""
     window.py(f"""
 import importlib
+bpy.context.scene.render.engine = "LIGHT_TREE_AB"
 m = importlib.import_module("{ADDON}.export.scene")
 bpy.app.driver_namespace["ltab_export"] = m.export_depsgraph
 def broken(depsgraph, path):
@@ -366,24 +367,23 @@ def broken(depsgraph, path):
         raise AttributeError("'CyclesMaterialSettings' object has no attribute 'x'")
 m.export_depsgraph = broken
 """)
-    done = len([e for e in window.events() if e["event"] in ("render_complete", "render_cancel")])
+    line = ("Light Tree A/B: internal error AttributeError: 'CyclesMaterialSettings' object "
+            "has no attribute 'x' (traceback in the console)")
+    before = window.log.read_text().count(line)
     window.key("F12", *_neutral(window))
-    window.wait_for(lambda: len([e for e in window.events() if e["event"] in
-                                 ("render_complete", "render_cancel")]) > done, 60, "F12's end")
+    # A failed render fires no render_complete: wait for the line and the render job's end.
+    window.wait_for(lambda: window.log.read_text().count(line) > before, 60, "F12's error line")
+    window.wait_for(lambda: not _state(window)["render_job"], 30, "the render job to end")
     time.sleep(1.0)
     window.screenshot("window-f12-failed")
-    log = window.log.read_text()
-    assert "Light Tree A/B: internal error AttributeError: 'CyclesMaterialSettings' object has " \
-        "no attribute 'x' (traceback in the console)" in log, log[-2000:]
     state = _state(window)   # Blender answers
     window.py(f"""
 import importlib
 importlib.import_module("{ADDON}.export.scene").export_depsgraph = \
     bpy.app.driver_namespace["ltab_export"]
 """)
-    if state["windows"] > 1:
-        x, y, w, h = _x_window(window, "Blender Render")
-        window.key("Escape", x + w // 2, y + h // 2)
+    if state["windows"] > 1:   # the render window with the error: not what is tested here
+        _close_extra_windows(window)
         window.wait_for(lambda: _state(window)["windows"] == 1, 10, "the render window to close")
     _f12(window, None, "F12 after the failed one")
 
