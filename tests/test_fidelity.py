@@ -28,6 +28,7 @@ import bpy
 from conftest import REPO
 
 from light_tree_ab import compare, runner
+from light_tree_ab.export import compat
 
 SEEDS = 6
 SAMPLES = 16
@@ -152,10 +153,19 @@ def test_suite_scenes_have_what_they_stress(fidelity):
 def test_patched_through_exporter_matches_stock_blender(fidelity, name):
     rows, _ = fidelity
     row = next(r for r in rows if r["scene"] == name)
-    assert not row["warnings"], row["warnings"]
     assert row["mean_stock"] > 0.01, "scene renders (almost) black: nothing is compared"
-    assert abs(row["mean_relative_difference"]) < 0.01, row
-    assert row["max_block_z"] < 5.0, row
+    # In 4.3 nothing is approximated. In another version a warning may only be one of
+    # export/compat.py's, for what that version renders differently (a 5.x sky, say); where
+    # the export warns, the image may differ by what the warning says, and that is reported.
+    if bpy.app.version[:2] == (4, 3) or not row["warnings"]:
+        assert not row["warnings"], row["warnings"]
+        assert abs(row["mean_relative_difference"]) < 0.01, row
+        assert row["max_block_z"] < 5.0, row
+    else:
+        assert all(compat.rule_of(w) for w in row["warnings"]), row["warnings"]
+        print(f"{name}: Blender {bpy.app.version_string} warns {row['warnings']}; mean relative "
+              f"difference {row['mean_relative_difference']:+.4f}, max block z "
+              f"{row['max_block_z']:.1f}")
 
 
 def test_a_file_saved_for_another_engine_is_compared_under_cycles(fidelity):

@@ -6,6 +6,8 @@ properties while they draw, so the handler computes and the panel only reads.
 """
 from __future__ import annotations
 
+import textwrap
+
 import bpy
 from bpy.app.handlers import persistent
 from bpy.props import BoolProperty, CollectionProperty, StringProperty
@@ -60,8 +62,14 @@ def draw(layout: bpy.types.UILayout, context: bpy.types.Context, limit: int = 6)
     box.label(text="Cycles 4.3.2 renders this scene differently:" if not lines[0].refused
               else "Cycles 4.3.2 cannot render this scene:", icon='ERROR')
     col = box.column(align=True)
+    # Labels do not wrap: break each line to the panel's width (about 7 pixels a character).
+    region = getattr(context, "region", None)
+    scale = context.preferences.system.ui_scale if context.preferences else 1.0
+    chars = max(30, int((region.width if region else 600) / (7 * scale)) - 6)
     for line in lines[:limit]:
-        col.label(text=line.text, icon='CANCEL' if line.refused else 'DOT')
+        first = 'CANCEL' if line.refused else 'DOT'
+        for i, part in enumerate(textwrap.wrap(line.text, chars) or [""]):
+            col.label(text=part, icon=first if i == 0 else 'BLANK1')
     if len(lines) > limit:
         col.label(text=f"… and {len(lines) - limit} more (F12 and the A/B report list them all)")
 

@@ -2,7 +2,7 @@
 """A .blend that uses every setting export/compat.py translates exactly where the running
 Blender has it, for the fidelity test on each version (tests/test_fidelity.py): lights with
 exposure, a temperature and `normalize` off (4.5+), shadow terminator offsets (on the object
-since 4.5), a single-scattering sky with its aerosol (dust) density renamed in 5.0, a material
+since 4.5), a Nishita sky (4.x only: 5.0's sky is another model, approximated), a material
 whose use_nodes is off but whose node tree renders (5.0+: use_nodes is ignored; for lights
 5.2+), and the random walk that 5.2 calls legacy. Everything here must render as the version's own Cycles renders it.
 
@@ -123,18 +123,18 @@ def build() -> bpy.types.Scene:
     world = scene.world = bpy.data.worlds.new("World")
     world.use_nodes = True
     nodes = world.node_tree.nodes
-    sky = nodes.new("ShaderNodeTexSky")
-    if "SINGLE_SCATTERING" in _items(sky, "sky_type"):
-        sky.sky_type = "SINGLE_SCATTERING"
-        sky.aerosol_density = 2.0
-    else:
-        sky.sky_type = "NISHITA"
-        sky.dust_density = 2.0
-    sky.sun_elevation, sky.sun_rotation = math.radians(25), math.radians(40)
-    sky.sun_disc = False
     background = next(n for n in nodes if n.bl_idname == "ShaderNodeBackground")
     background.inputs["Strength"].default_value = 0.3
-    world.node_tree.links.new(sky.outputs[0], background.inputs["Color"])
+    if bpy.app.version < (5, 0):
+        # 4.x's Nishita sky is 4.3's; 5.0 replaced it (a warning: export/compat.py), so 5.x
+        # renders a plain world here.
+        sky = nodes.new("ShaderNodeTexSky")
+        sky.sky_type, sky.dust_density = "NISHITA", 2.0
+        sky.sun_elevation, sky.sun_rotation = math.radians(25), math.radians(40)
+        sky.sun_disc = False
+        world.node_tree.links.new(sky.outputs[0], background.inputs["Color"])
+    else:
+        background.inputs["Color"].default_value = (0.4, 0.5, 0.7, 1.0)
     return scene
 
 

@@ -393,6 +393,8 @@ def test_the_panel_names_what_cycles_4_3_cannot_render(window, panel):
     one only): the panel lists it, naming the world and node, and F12 reports it too."""
     if window.py("out['v'] = list(bpy.app.version)")["v"] < [5, 0]:
         pytest.skip("Blender 4.x has nothing that 4.3 lacks to show")
+    count = "out['n'] = len(bpy.context.window_manager.light_tree_ab_findings.lines)"
+    before = window.py(count)["n"]   # figure1's own sky may be one (compat.BEHAVIOUR)
     window.py("""
 s = bpy.context.scene
 bpy.app.driver_namespace["ltab_world"] = s.world.name if s.world else ""
@@ -418,6 +420,5 @@ old = bpy.app.driver_namespace["ltab_world"]
 s.world = bpy.data.worlds[old] if old else None
 """)
     window.settle()
-    assert not window.py("out['n'] = len(bpy.context.window_manager.light_tree_ab_findings"
-                         ".lines)")["n"]
+    assert window.py(count)["n"] == before
     panel.scan()

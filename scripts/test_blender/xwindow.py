@@ -50,7 +50,9 @@ class BlenderWindow:
         self.procs: list[subprocess.Popen] = []
 
     # -- life cycle -------------------------------------------------------------------------
-    def start(self, timeout: float = 90) -> "BlenderWindow":
+    # Generous: Blender 5.2 under Xvfb's software GL takes ~30 s to its first event loop on a
+    # loaded 2-core machine, and a round trip through the harness 2-3 s (4.3.2: the latter).
+    def start(self, timeout: float = 180) -> "BlenderWindow":
         self.ui_dir.mkdir(parents=True, exist_ok=True)
         env = {**os.environ, "DISPLAY": self.display, "LTAB_UI_DIR": str(self.ui_dir)}
         self.procs.append(subprocess.Popen(
@@ -91,7 +93,7 @@ class BlenderWindow:
         self.stop()
 
     # -- the harness ------------------------------------------------------------------------
-    def py(self, source: str, timeout: float = 20, wait: bool = True) -> dict:
+    def py(self, source: str, timeout: float = 60, wait: bool = True) -> dict:
         """Run `source` in Blender (main thread, from a timer); it fills the dict `out`."""
         path = self.ui_dir / f"cmd-{next(self._commands):04d}"
         path.with_suffix(".tmp").write_text(source)
@@ -222,9 +224,9 @@ with bpy.context.temp_override(window=window, area=area):
 
         n = count()
         self.xdotool("mousemove", x, y, "key", PROBE_KEY)
-        self._wait(lambda: count() > n, 20, "the probe", poll=0.005)
+        self._wait(lambda: count() > n, 60, "the probe", poll=0.005)
         self.xdotool("key", PROBE_KEY)
-        self._wait(lambda: count() > n + 1, 20, "the probe", poll=0.005)
+        self._wait(lambda: count() > n + 1, 60, "the probe", poll=0.005)
         record = json.loads(path.read_text().splitlines()[n + 1])
         assert self.height - 1 - record["y"] == y, (record, y)   # Blender's y runs upwards
         return record

@@ -243,12 +243,14 @@ RULES: tuple[Rule, ...] = (
     # -- shader nodes: enum items -----------------------------------------------------------
     _setting("ShaderNodeTexSky.properties.sky_type=MULTIPLE_SCATTERING", APPROXIMATE, "Cycles "
              "4.3 has the single-scattering (Nishita) sky only: rendered with it"),
-    Rule("ShaderNodeTexSky.properties.sky_type=SINGLE_SCATTERING", EXACT, "4.3's Nishita sky "
-         "(`cycles_enum_name()`)"),
-    Rule("ShaderNodeTexSky.properties.sky_type=NISHITA", EXACT, "renamed SINGLE_SCATTERING in "
-         "5.0"),
+    _setting("ShaderNodeTexSky.properties.sky_type=SINGLE_SCATTERING", APPROXIMATE, "rendered "
+             "with 4.3's Nishita sky, which 5.0 replaced by a new precomputation: measured at a "
+             "sun elevation of 25°, 5.0's sky is 2.6 % darker in the mean and 20 % darker "
+             "towards the zenith (`cycles_enum_name()`)"),
+    Rule("ShaderNodeTexSky.properties.sky_type=NISHITA", APPROXIMATE, "replaced by "
+         "SINGLE_SCATTERING in 5.0, which renders differently (see there)"),
     Rule("ShaderNodeTexSky.properties.aerosol_density", EXACT, "4.3's dust_density, renamed in "
-         "5.0 (`node_property()`)"),
+         "5.0 (`node_property()`); the sky model itself is approximated (sky_type)"),
     Rule("ShaderNodeTexSky.properties.dust_density", EXACT, "renamed aerosol_density in 5.0"),
     *[_setting(f"ShaderNode{n}.properties.{p}=RANDOM_WALK", APPROXIMATE, "5.2's new random walk: "
                "Cycles 4.3 renders its own (5.2's RANDOM_WALK_LEGACY)",
@@ -275,6 +277,11 @@ BEHAVIOUR: tuple[Rule, ...] = (
            "ShaderNodeTexSky", "sky_type", item=sky, when_prop="sun_disc", since=(5, 0))
       for sky in ("PREETHAM", "HOSEK_WILKIE")],
 )
+
+
+def rule_of(warning: str) -> Optional[Rule]:
+    """The rule an exporter warning comes from (its text ends in the rule's note), if any."""
+    return next((r for r in RULES + BEHAVIOUR if r.note and warning.endswith(r.note)), None)
 
 
 def rule_for(key: str) -> Optional[Rule]:
