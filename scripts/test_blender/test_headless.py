@@ -166,6 +166,16 @@ def _our_lines(text: str) -> list[str]:
     return [l for l in text.splitlines() if l.startswith("Light Tree A/B: ")]
 
 
+def _f12_twice(blend: Path, script: str) -> tuple[str, list[str]]:
+    """`script`, then F12 twice in `blender -b`: (all it printed, the engine's lines), after
+    checking that Blender lived through both and quit as usual."""
+    proc = blender(["-b", str(blend), "--python-expr", script + _ALIVE])
+    text = proc.stdout + proc.stderr
+    assert "CHECK alive after F12 2" in text, text[-3000:]
+    assert "Blender quit" in text, text[-3000:]
+    return text, _our_lines(text)
+
+
 def test_a_scene_the_exporter_refuses_ends_the_render_in_one_line(installed, tmp_path):
     """A custom (OSL) camera, which Cycles 4.3.2 cannot render (Blender 4.5+): F12 says so in
     one line, twice, and Blender carries on to a normal exit."""
@@ -174,13 +184,8 @@ def test_a_scene_the_exporter_refuses_ends_the_render_in_one_line(installed, tmp
                      "bpy.types.Camera.bl_rna.properties['type'].enum_items})"])
     if "CHECK custom True" not in probe.stdout:
         pytest.skip("this Blender has no custom camera: nothing the exporter refuses")
-    blend = copy_blend("point", tmp_path)
-    script = "import bpy\nbpy.context.scene.camera.data.type = 'CUSTOM'\n" + _ALIVE
-    proc = blender(["-b", str(blend), "--python-expr", script])
-    text = proc.stdout + proc.stderr
-    assert "CHECK alive after F12 2" in text, text[-3000:]
-    assert "Blender quit" in text, text[-3000:]
-    lines = _our_lines(text)
+    text, lines = _f12_twice(copy_blend("point", tmp_path),
+                             "import bpy\nbpy.context.scene.camera.data.type = 'CUSTOM'\n")
     assert len(lines) == 2 and all("custom (OSL) camera" in l for l in lines), lines
     assert "Traceback" not in text, text[-3000:]
 
@@ -213,12 +218,8 @@ def test_a_bug_in_the_export_ends_the_render_not_blender(installed, tmp_path):
             for inst in depsgraph.object_instances:   # fail inside the instance iteration
                 raise AttributeError("'CyclesMaterialSettings' object has no attribute 'x'")
         scene_export.export_depsgraph = broken
-        """) + _ALIVE
-    proc = blender(["-b", str(blend), "--python-expr", script])
-    text = proc.stdout + proc.stderr
-    assert "CHECK alive after F12 2" in text, text[-3000:]
-    assert "Blender quit" in text, text[-3000:]
-    lines = _our_lines(text)
+        """)
+    text, lines = _f12_twice(blend, script)
     assert len(lines) == 2 and all("internal error AttributeError" in l for l in lines), lines
     assert text.count("Traceback") == 2, text[-3000:]   # for the bug report, in the console
 
