@@ -52,8 +52,20 @@ def _on_change(scene: bpy.types.Scene, depsgraph: bpy.types.Depsgraph = None) ->
     refresh(context.scene, context.view_layer)
 
 
+def draw_summary(layout: bpy.types.UILayout, context: bpy.types.Context) -> None:
+    """One line at the panel's top where the scene has findings (listed by `draw`)."""
+    store = context.window_manager.light_tree_ab_findings
+    if store.scene != context.scene.name or not store.lines:
+        return
+    refused = sum(line.refused for line in store.lines)
+    n = len(store.lines)
+    text = (f"Cycles 4.3.2 cannot render this scene ({refused} of {n} below)" if refused else
+            f"Cycles 4.3.2 renders {n} thing{'s' if n > 1 else ''} here differently (below)")
+    layout.label(text=text, icon='ERROR')
+
+
 def draw(layout: bpy.types.UILayout, context: bpy.types.Context, limit: int = 6) -> None:
-    """The findings of the context's scene as the panel's lines (refusals first)."""
+    """The findings of the context's scene, one box, refusals first."""
     store = context.window_manager.light_tree_ab_findings
     if store.scene != context.scene.name or not store.lines:
         return

@@ -37,7 +37,7 @@ class LIGHTTREEAB_PT_variants(bpy.types.Panel):
         except locate.BinaryNotFound as e:
             preferences.draw_not_found(layout, e)
 
-        findings.draw(layout, context)
+        findings.draw_summary(layout, context)
 
         col = layout.column(heading="Variant")
         for name in variants.SOCKETS:
@@ -61,6 +61,7 @@ class LIGHTTREEAB_PT_variants(bpy.types.Panel):
             if absent:
                 layout.label(text=f"Render A/B needs {', '.join(absent)}", icon='ERROR')
             layout.operator("light_tree_ab.render_ab", icon='RENDER_STILL')
+        findings.draw(layout, context)
 
 
 def register() -> None:

@@ -187,7 +187,7 @@ for area in window.screen.areas:
 if {maximize}:
     max(window.screen.areas, key=lambda a: a.width * a.height).type = "PROPERTIES"
 """)
-        time.sleep(1.0)
+        self.redraw()
         if maximize:   # a new Properties editor has its tabs once it has drawn
             self.py("""
 window = bpy.context.window_manager.windows[0]
@@ -196,7 +196,16 @@ area.spaces.active.context = "RENDER"
 with bpy.context.temp_override(window=window, area=area):
     bpy.ops.screen.screen_full_area()
 """)
-            time.sleep(1.0)
+            self.redraw()
+
+    def redraw(self) -> None:
+        """Draw the window now and wait until it has been (Blender 5.2 under software GL
+        compiles its shaders at first use: a panel can take seconds to appear)."""
+        self.py("""
+with bpy.context.temp_override(window=bpy.context.window_manager.windows[0]):
+    bpy.ops.wm.redraw_timer(type='DRAW_WIN_SWAP', iterations=1)
+""", timeout=120)
+        time.sleep(0.5)
 
     # -- finding things ---------------------------------------------------------------------
     def rows(self, x: int, y_range: Iterable[int] | None = None) -> dict[str, tuple[int, int]]:
