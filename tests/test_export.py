@@ -407,3 +407,38 @@ def test_single_emitter_kind_is_what_the_binary_does(scene, tmp_path, patched, l
     if single:
         # The tree's render differs (it has no light threshold), so the check above can fail.
         assert not compare.bit_identical(flat, render("tree", {}, {}))
+
+
+@pytest.mark.parametrize("space,ngon", [("TANGENT", False), ("OBJECT", False), ("TANGENT", True)])
+def test_a_tangent_space_normal_map_gets_the_uv_maps_tangents(scene, tmp_path, space, ngon):
+    """mikk_compute_tangents(): a tangent-space Normal Map makes the mesh carry its UV map's
+    tangents and signs (per triangle corner, the reader's `tangent` and `tangent_sign`);
+    another space needs none; a face of five corners (calc_tangents takes tris and quads) is
+    a warning, never a silent flat normal."""
+    verts = [(0, 0, 0), (1, 0, 0), (1.3, 0.8, 0), (0.5, 1.4, 0), (-0.3, 0.8, 0)]
+    faces = [(0, 1, 2, 3, 4)] if ngon else [(0, 1, 2, 3), (0, 3, 4)]
+    mesh = bpy.data.meshes.new("Mapped")
+    mesh.from_pydata(verts, [], faces)
+    mesh.uv_layers.new(name="UVMap")
+    ob = bpy.data.objects.new("Mapped", mesh)
+    scene.collection.objects.link(ob)
+    mat, tree = _material("Bumpy")
+    nmap, bsdf = tree.nodes.new("ShaderNodeNormalMap"), tree.nodes.new("ShaderNodeBsdfDiffuse")
+    nmap.space = space
+    tree.links.new(nmap.outputs["Normal"], bsdf.inputs["Normal"])
+    tree.links.new(bsdf.outputs["BSDF"], tree.nodes["Output"].inputs["Surface"])
+    mesh.materials.append(mat)
+    result = _export(scene, tmp_path)
+    (el,) = [m for m in ET.parse(result.path).getroot().iter("mesh")
+             if len(m.get("P").split()) == 15]
+    corners = 3 * sum(int(n) - 2 for n in el.get("nverts").split())
+    if space == "TANGENT" and not ngon:
+        assert len(el.get("tangent").split()) == 3 * corners
+        signs = {float(s) for s in el.get("tangent_sign").split()}
+        assert len(el.get("tangent_sign").split()) == corners and signs <= {-1.0, 1.0}
+        assert not result.warnings
+    else:
+        assert el.get("tangent") is None and el.get("tangent_sign") is None
+        assert [w for w in result.warnings if "tangents" in w] == (
+            ["object 'Mapped': the tangents its normal map needs cannot be computed (it has "
+             "faces of more than four corners); the normal is left unperturbed"] if ngon else [])

@@ -6,7 +6,8 @@ slots, smooth = !sharp_face (all sharp when normals are face-domain), vertex nor
 corner normals written over them per vertex when the mesh has corner-domain normals, as
 create_mesh() does: the caller gives such a mesh split by split_faces(), as object_to_mesh()
 does, so that every vertex has one corner normal), and the active render UV map as the
-standard UV attribute.
+standard UV attribute, with its tangents and their signs (`mikk_compute_tangents()`:
+Blender's MikkTSpace, through `Mesh.calc_tangents()`) where a material needs them.
 
 The XML reader gives a mesh element one shader and one smooth flag, so a mesh is split into one
 part per (material slot, smooth) pair; the parts share positions and normals, which renders the
@@ -28,6 +29,8 @@ class MeshPart:
     tris: np.ndarray          # m×3 int, indices into P
     N: Optional[np.ndarray]   # n×3 vertex normals (smooth parts only)
     UV: Optional[np.ndarray]  # m×3×2 per triangle corner
+    T: Optional[np.ndarray] = None    # m×3×3 UV tangents per triangle corner
+    TS: Optional[np.ndarray] = None   # m×3 their signs (the bitangent's)
 
 
 def _get(collection: Any, attr: str, count: int, width: int, dtype) -> np.ndarray:
@@ -46,8 +49,28 @@ def _face_attribute(mesh: Any, name: str, dtype, default) -> np.ndarray:
     return buf
 
 
-def mesh_parts(mesh: Any, num_slots: int) -> list[MeshPart]:
-    """Split an evaluated mesh (with loop triangles computed) into exportable parts."""
+class NoTangents(ValueError):
+    """The tangents a normal map needs cannot be computed (why, in words)."""
+
+
+def _tangents(mesh: Any, uv_layer: Any, tri_loops: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The active render UV map's tangents and signs per triangle corner. calc_tangents()
+    takes triangles and quads only (Blender's sync runs MikkTSpace on its own faces)."""
+    if uv_layer is None:
+        raise NoTangents("it has no UV map")
+    try:
+        mesh.calc_tangents(uvmap=uv_layer.name)
+    except RuntimeError:
+        raise NoTangents("it has faces of more than four corners") from None
+    n = len(mesh.loops)
+    T = _get(mesh.loops, "tangent", n, 3, np.float32)[tri_loops]
+    TS = _get(mesh.loops, "bitangent_sign", n, 1, np.float32)[tri_loops]
+    return T, TS
+
+
+def mesh_parts(mesh: Any, num_slots: int, tangents: bool = False) -> list[MeshPart]:
+    """Split an evaluated mesh (with loop triangles computed) into exportable parts; with the
+    tangents of its active render UV map (`tangents`), or NoTangents."""
     mesh.calc_loop_triangles()
     nv, nt = len(mesh.vertices), len(mesh.loop_triangles)
     if nt == 0:
@@ -79,6 +102,7 @@ def mesh_parts(mesh: Any, num_slots: int) -> list[MeshPart]:
     UV = None
     if uv_layer is not None:
         UV = _get(uv_layer.uv, "vector", len(mesh.loops), 2, np.float32)[tri_loops]
+    T, TS = _tangents(mesh, uv_layer, tri_loops) if tangents else (None, None)
 
     parts = []
     for slot in np.unique(material):
@@ -89,5 +113,7 @@ def mesh_parts(mesh: Any, num_slots: int) -> list[MeshPart]:
             used, inverse = np.unique(tri_verts[sel].ravel(), return_inverse=True)
             parts.append(MeshPart(int(slot), flag, P[used], inverse.reshape(-1, 3).astype(np.int32),
                                   N[used] if flag else None,
-                                  UV[sel] if UV is not None else None))
+                                  UV[sel] if UV is not None else None,
+                                  T[sel] if T is not None else None,
+                                  TS[sel] if TS is not None else None))
     return parts

@@ -27,7 +27,7 @@ class MeshObjects:
         self.ctx = ctx
         self.shaders = shaders
         self.depsgraph = depsgraph
-        self._meshes: dict[int, list[geometry.MeshPart]] = {}
+        self._meshes: dict[tuple[int, bool], list[geometry.MeshPart]] = {}
         self._object_names: set[str] = set()
 
     def export(self, inst: Any, ob: Any, parent: Any) -> None:
@@ -42,11 +42,19 @@ class MeshObjects:
             visibility &= ~1
         if visibility == 0:
             return
-        parts = self._mesh_parts(ob)
-        if not parts:
-            return
         slots = [slot.material for slot in ob.material_slots]
         shaders = [self.shaders.material(m) if m is not None else None for m in slots]
+        # A tangent-space normal map needs the UV map's tangents (shader_nodes.cpp: the
+        # node's attributes; Blender's sync then computes them, mesh.cpp).
+        tangents = any(m is not None and self.shaders.graph(m).needs_tangents for m in slots)
+        try:
+            parts = self._mesh_parts(ob, tangents)
+        except geometry.NoTangents as e:
+            self.ctx.warn(f"object '{ob.name}': the tangents its normal map needs cannot be "
+                          f"computed ({e}); the normal is left unperturbed")
+            parts = self._mesh_parts(ob, False)
+        if not parts:
+            return
         cob = ob.cycles
         compat.audit(ob, f"object '{ob.name}'", self.ctx.warn)
         shading_offset, geometry_offset = compat.shadow_terminator(ob)
@@ -85,6 +93,9 @@ class MeshObjects:
                         extra["N"] = part.N.ravel().tolist()
                     if part.UV is not None:
                         extra["UV"] = part.UV.ravel().tolist()
+                    if part.T is not None:   # the reader's standard attribute names
+                        extra["tangent"] = part.T.ravel().tolist()
+                        extra["tangent_sign"] = part.TS.ravel().tolist()
                     doc.mesh(part.P.tolist(), part.tris.tolist(), **extra)
 
     def _emissive(self, mat: Any) -> bool:
@@ -100,16 +111,16 @@ class MeshObjects:
         self._object_names.add(name)
         return name
 
-    def _mesh_parts(self, ob: Any) -> list[geometry.MeshPart]:
+    def _mesh_parts(self, ob: Any, tangents: bool) -> list[geometry.MeshPart]:
         """object_to_mesh() in blender/util.h: the evaluated mesh as is, or a copy (non-mesh
         geometry, or corner-domain normals, whose copy gets split_faces() so that per-vertex
         normals can carry the corner normals)."""
-        key = ob.data.as_pointer() if ob.type == "MESH" else ob.as_pointer()
+        key = (ob.data.as_pointer() if ob.type == "MESH" else ob.as_pointer(), tangents)
         if key in self._meshes:
             return self._meshes[key]
         slots = len(ob.material_slots)
         if ob.type == "MESH" and ob.data.normals_domain != "CORNER":
-            self._meshes[key] = geometry.mesh_parts(ob.data, slots)
+            self._meshes[key] = geometry.mesh_parts(ob.data, slots, tangents)
             return self._meshes[key]
         mesh = ob.to_mesh()
         try:
@@ -118,7 +129,7 @@ class MeshObjects:
             else:
                 if mesh.normals_domain == "CORNER":
                     mesh.split_faces()
-                self._meshes[key] = geometry.mesh_parts(mesh, slots)
+                self._meshes[key] = geometry.mesh_parts(mesh, slots, tangents)
         finally:
             ob.to_mesh_clear()
         return self._meshes[key]

@@ -131,12 +131,11 @@ def _uv_map(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:
 
 
 def _normal_map(b_node: Any, xml_type: str, attrs: dict, ex: Any) -> None:
-    # A tangent-space map needs the tangents' signs (ATTR_STD_UV_TANGENT_SIGN), which the XML
-    # reader has no way to read; without them svm_node_normal_map leaves the normal as it is.
+    # A tangent-space map reads the UV map's tangents and their signs, which the mesh export
+    # then writes (mesh_objects.py, geometry.py).
     _uv_map(b_node, xml_type, attrs, ex)
     if b_node.space == "TANGENT":
-        ex.warn(f"node '{b_node.name}': a tangent-space normal map needs tangent signs, which "
-                f"the XML reader cannot read; the normal is left unperturbed")
+        ex.graph.needs_tangents = True
 
 
 _SETTINGS = {"color": _rgb, "value": _value, "normal": _normal, "sky_texture": _sun_direction,

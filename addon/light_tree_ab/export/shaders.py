@@ -45,6 +45,8 @@ class Graph:
     # Reads Generated texture coordinates (Texture Coordinate ▸ Generated, or an input Cycles
     # links to them when unlinked): a mesh's texture space, which the XML cannot carry.
     reads_generated: bool = False
+    # Has a tangent-space Normal Map: the mesh must carry its UV map's tangents and signs.
+    needs_tangents: bool = False
 
 
 class ShaderGraphExporter:
