@@ -59,8 +59,9 @@ def draw_summary(layout: bpy.types.UILayout, context: bpy.types.Context) -> None
         return
     refused = sum(line.refused for line in store.lines)
     n = len(store.lines)
-    text = (f"Cycles 4.3.2 cannot render this scene ({refused} of {n} below)" if refused else
-            f"Cycles 4.3.2 renders {n} thing{'s' if n > 1 else ''} here differently (below)")
+    # Short: the factory layout's Properties editor is narrow.
+    text = (f"4.3.2 cannot render this ({refused} of {n} below)" if refused else
+            f"4.3.2 renders {n} thing{'s' if n > 1 else ''} differently (below)")
     layout.label(text=text, icon='ERROR')
 
 
