@@ -13,6 +13,7 @@ a value, F12, Esc, the A/B button) goes through the mouse and keyboard (xdotool)
 """
 import json
 import os
+import re
 import traceback
 
 import bpy
@@ -34,8 +35,10 @@ class LTABTEST_OT_probe(bpy.types.Operator):
 
     def invoke(self, context, event):
         prop = context.property
-        record = {"x": event.mouse_x, "y": event.mouse_y,
-                  "prop": prop[1] if prop else None,
+        # (owner, path, index): 4.x gives the owning struct and the property's identifier,
+        # 5.x the ID and the path from it ("cycles.adaptive_threshold"): keep the identifier.
+        name = re.sub(r"\[.*?\]", "", prop[1]).rsplit(".", 1)[-1] if prop else None
+        record = {"x": event.mouse_x, "y": event.mouse_y, "prop": name,
                   "owner": type(prop[0]).__name__ if prop else None, "op": None}
         if prop is None:
             # An operator button: the Python command it runs, through Blender's own "Copy

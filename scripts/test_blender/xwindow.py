@@ -11,6 +11,7 @@ from __future__ import annotations
 import itertools
 import json
 import os
+import re
 import subprocess
 import time
 from pathlib import Path
@@ -136,7 +137,17 @@ class BlenderWindow:
         to the window under the pointer."""
         if x is not None:
             self.xdotool("mousemove", x, y, "sleep", 0.15)
-        self.xdotool("key", name)
+        self.xdotool("key", self._keycode(name) if re.fullmatch(r"F\d+", name) else name)
+
+    def _keycode(self, name: str) -> str:
+        """A function key as its X keycode: sid's xdotool types the keysym F12 with Alt held
+        (Blender 5.2 then renders the sequencer scene instead); a number is a keycode to
+        xdotool, sent without modifiers. From the server's own keymap (xkbcomp)."""
+        if not hasattr(self, "_keycodes"):
+            xkb = subprocess.run(["xkbcomp", "-xkb", self.env["DISPLAY"], "-"], env=self.env,
+                                 check=True, capture_output=True, text=True).stdout
+            self._keycodes = dict(re.findall(r"<(FK\d+)>\s*=\s*(\d+);", xkb))
+        return self._keycodes[f"FK{int(name[1:]):02d}"]
 
     def grab(self) -> np.ndarray:
         """The screen as H×W×3 uint8 (a binary PPM from `import`)."""
