@@ -195,18 +195,30 @@ def show_image(context: bpy.types.Context, image: bpy.types.Image) -> None:
 
 
 def _fit_when_drawn(window: bpy.types.Window, area: bpy.types.Area) -> None:
-    """Fit the whole image into the editor (View ▸ Frame All, with Fit View), as soon as the
-    editor has been drawn once: a new editor has no region size before that, and an old one
-    keeps the zoom of its last image, which cut off the side-by-side's left panels."""
-    def fit() -> None:
+    """Fit the whole image into the editor (View ▸ Frame All, with Fit View) once the editor
+    has its final size: a new editor has no region size before its first draw, an old one
+    keeps the zoom of its last image (which cut off the side-by-side's left panels), and
+    Blender 5.2 under software GL can take a second or more to draw a new window. So: fit
+    every quarter second until the region's size has stayed the same over two fits (at
+    most 5 s)."""
+    state = {"size": None, "tries": 0}
+
+    def fit() -> float | None:
         try:
             region = next((r for r in area.regions if r.type == 'WINDOW'), None)
-            if region is not None and area.type == 'IMAGE_EDITOR':
+            if region is None or area.type != 'IMAGE_EDITOR':
+                return None
+            size = (region.width, region.height)
+            if size[0] > 1 and size[1] > 1:
                 with bpy.context.temp_override(window=window, area=area, region=region):
                     bpy.ops.image.view_all(fit_view=True)
+                if size == state["size"]:
+                    return None
+            state["size"] = size
         except (ReferenceError, RuntimeError):   # the window was closed meanwhile
-            pass
-        return None
+            return None
+        state["tries"] += 1
+        return 0.25 if state["tries"] < 20 else None
     bpy.app.timers.register(fit, first_interval=0.2)
 
 

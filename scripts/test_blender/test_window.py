@@ -304,6 +304,20 @@ for w in list(wm.windows)[1:]:
 """)
 
 
+def _side_by_side_fits(window: BlenderWindow) -> bool:
+    return window.py("""
+out["fits"] = False
+for w in bpy.context.window_manager.windows:
+    for a in w.screen.areas:
+        image = a.spaces.active.image if a.type == "IMAGE_EDITOR" else None
+        if image is not None and image.name == "side_by_side.png":
+            r = next(r for r in a.regions if r.type == "WINDOW")
+            x0, y0 = r.view2d.view_to_region(0.0, 0.0, clip=False)
+            x1, y1 = r.view2d.view_to_region(1.0, 1.0, clip=False)
+            out["fits"] = -1 <= x0 < x1 <= r.width + 1 and -1 <= y0 < y1 <= r.height + 1
+""")["fits"]
+
+
 def test_ab_button_runs_in_the_background_and_esc_keeps_earlier_results(window, panel):
     out = window.work / "ab"
     _ab_settings(window, out, samples=8, seeds=3, percentage=25)
@@ -329,6 +343,9 @@ out["images"] = [a.spaces.active.image.name for w in bpy.context.window_manager.
                  if a.type == "IMAGE_EDITOR" and a.spaces.active.image is not None]
 """)["images"]
     assert "side_by_side.png" in shown, shown
+    # The whole side-by-side inside its editor (4.3.2's first screenshots had it zoomed with its
+    # left panels cut off): the image's corners (0, 0) and (1, 1) in UV, in region pixels.
+    window.wait_for(lambda: _side_by_side_fits(window), 15, "the side-by-side to fit its editor")
     time.sleep(0.5)
     window.screenshot("window-ab-done")
     _close_extra_windows(window)
