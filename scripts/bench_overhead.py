@@ -1,29 +1,36 @@
 #!/usr/bin/env python3
-"""Benchmark (not a test): render time per sample of the patched build at its default variants
-against the unpatched control, on the demo scene, paired A B A B … in one run; or, with
+"""Benchmark (not a test): the cost per sample of the patched build at its default variants
+against the unpatched control, on one built-in scene, paired A B A B … in one run; or, with
 `--variant socket=value`, of the patched build at that variant against its own defaults.
 
-Per-sample time is measured by differencing: t(S_hi) − t(S_lo) over S_hi − S_lo samples of the
-whole process, so scene loading, kernel set-up and the tree build cancel and both binaries are
-timed the same way (the unpatched one does not print its render time). t is the render process's
-CPU time (user + system, from the OS's accounting of the finished child) by default, which other
-programs on the machine disturb less than wall time; `--clock wall` times the wall clock. Each
-pair is (measured, baseline) in alternating order; the table gives the ratio's min / median / max
-and the geometric mean of the ratios with a 95 % confidence interval (t over the log ratios).
+The cost per sample is a difference over the whole process, c(S_hi) − c(S_lo) over S_hi − S_lo
+samples, so scene loading, kernel set-up and the tree build cancel and both binaries are measured
+the same way (the unpatched one does not print its render time). c is by default the number of
+instructions the process executes (`--measure instructions`: valgrind's callgrind, its total
+Ir, at 16 and 64 samples): it does not depend on what else runs on the machine, and it moves by
+about 0.2 % between runs of one binary (thread scheduling). `--measure cpu` takes the render
+process's CPU time (user + system, from the OS's accounting of the finished child) and `wall`
+the wall clock, at 4 and 36 samples: both move by several percent between runs on a shared
+machine, as much as the differences this measures. Each pair is (measured, baseline) in
+alternating order; the table gives the ratio's min / median / max and the geometric mean of the
+ratios with a 95 % confidence interval (t over the log ratios), and for instructions the
+instructions per sample of each.
 
-    python scripts/bench_overhead.py [--pairs 9] [--lo 4] [--hi 36] [--threads 1] [--out DIR]
-        [--scene figure1] [--variant light_tree_energy=exact] [--clock cpu|wall]
+    python scripts/bench_overhead.py [--pairs 2] [--lo 16] [--hi 64] [--threads 1] [--out DIR]
+        [--scene figure1] [--variant light_tree_energy=exact] [--measure instructions|cpu|wall]
 """
 from __future__ import annotations
 
 import argparse
 import csv
 import math
+import re
 import resource
+import shutil
 import statistics
+import subprocess
 import sys
 import tempfile
-import time
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -39,17 +46,51 @@ def _children_cpu_seconds() -> float:
     return usage.ru_utime + usage.ru_stime
 
 
-def per_sample_time(binary: Path, scene: Path, lo: int, hi: int, tmp: Path,
-                    threads: int, setting: dict[str, str], clock: str = "cpu") -> float:
-    times = {}
+def callgrind_instructions(binary: Path, scene: Path, samples: int, tmp: Path, threads: int,
+                           setting: dict[str, str]) -> int:
+    """The instructions (callgrind's total Ir) of one render of `scene` by `binary`, all of the
+    process's threads together."""
+    job = runner.RenderJob(scene, tmp / "render.exr", samples, seed=1, variant=setting,
+                           binary=binary, threads=threads)
+    wrapper = runner.wrapper_xml(job, tmp)
+    width, height = runner.camera_resolution(scene)
+    out = tmp / "callgrind.out"
+    cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", "--dump-line=no",
+           str(binary), "--width", str(width), "--height", str(height), "--threads",
+           str(threads), "--background", "--samples", str(samples), "--output",
+           str(job.output), str(wrapper)]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0 or not job.output.is_file():
+        tail = (proc.stdout + proc.stderr).strip().splitlines()[-3:]
+        raise runner.RenderError(f"callgrind run of {binary} failed (status "
+                                 f"{proc.returncode}): {' / '.join(tail)}")
+    return callgrind_total(out.read_text())
+
+
+def callgrind_total(text: str) -> int:
+    """The total Ir of a callgrind output file (its `totals:` line, or `summary:`)."""
+    m = re.search(r"^(?:totals|summary):\s+(\d+)", text, re.M)
+    if not m:
+        raise runner.RenderError("callgrind wrote no totals line")
+    return int(m.group(1))
+
+
+def per_sample_cost(binary: Path, scene: Path, lo: int, hi: int, tmp: Path,
+                    threads: int, setting: dict[str, str], measure: str = "instructions"
+                    ) -> float:
+    """Instructions, or CPU or wall seconds, per sample: (c(hi) - c(lo)) / (hi - lo)."""
+    costs = {}
     for samples in (lo, hi):
+        if measure == "instructions":
+            costs[samples] = callgrind_instructions(binary, scene, samples, tmp, threads, setting)
+            continue
         cpu_before = _children_cpu_seconds()
         res = runner.render(runner.RenderJob(scene, tmp / f"{binary.parent.parent.name}.exr",
                                              samples, seed=1, variant=setting, binary=binary,
                                              threads=threads))
-        times[samples] = (_children_cpu_seconds() - cpu_before) if clock == "cpu" else \
+        costs[samples] = (_children_cpu_seconds() - cpu_before) if measure == "cpu" else \
             res.wall_time
-    return (times[hi] - times[lo]) / (hi - lo)
+    return (costs[hi] - costs[lo]) / (hi - lo)
 
 
 def geometric_mean_ci(ratios: list[float]) -> tuple[float, float, float]:
@@ -76,21 +117,31 @@ def geometric_mean_ci(ratios: list[float]) -> tuple[float, float, float]:
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(prog="bench_overhead.py", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--pairs", type=int, default=9)
-    ap.add_argument("--lo", type=int, default=4)
-    ap.add_argument("--hi", type=int, default=36)
+    ap.add_argument("--pairs", type=int, default=None,
+                    help="pairs of measurements (default 2 for instructions, 9 for times)")
+    ap.add_argument("--lo", type=int, default=None,
+                    help="the smaller sample count (default 16 for instructions, 4 for times)")
+    ap.add_argument("--hi", type=int, default=None,
+                    help="the larger sample count (default 64 for instructions, 36 for times)")
     ap.add_argument("--threads", type=int, default=1,
                     help="render threads (1 leaves a core for the rest of the machine: less noise)")
     ap.add_argument("--scene", default="figure1", choices=sorted(builtin_scenes.SCENES))
     ap.add_argument("--variant", default=None, metavar="SOCKET=VALUE",
-                    help="time this variant of the patched build against its defaults instead "
+                    help="measure this variant of the patched build against its defaults instead "
                          "of the defaults against the unpatched build")
-    ap.add_argument("--clock", choices=("cpu", "wall"), default="cpu",
-                    help="time the render process's CPU time (default) or the wall clock")
+    ap.add_argument("--measure", choices=("instructions", "cpu", "wall"), default="instructions",
+                    help="count the process's instructions with callgrind (default), or time "
+                         "its CPU time or the wall clock")
     ap.add_argument("--out", type=Path, default=runner.REPO_ROOT / "results" / "bench_overhead")
     args = ap.parse_args(argv)
+    counting = args.measure == "instructions"
+    args.pairs = args.pairs if args.pairs is not None else (2 if counting else 9)
+    args.lo = args.lo if args.lo is not None else (16 if counting else 4)
+    args.hi = args.hi if args.hi is not None else (64 if counting else 36)
     if not 0 < args.lo < args.hi or args.pairs < 1:
         ap.error("need 0 < --lo < --hi and --pairs >= 1")
+    if counting and shutil.which("valgrind") is None:
+        ap.error("--measure instructions needs valgrind (apt install valgrind)")
     setting = {}
     if args.variant is not None:
         try:
@@ -113,28 +164,42 @@ def main(argv: list[str]) -> int:
             scene = builtin_scenes.write_scene(args.scene, tmp / "scene.xml")
             for i in range(args.pairs):
                 order = [a, b] if i % 2 == 0 else [b, a]
-                t = {label: per_sample_time(binary, scene, args.lo, args.hi, tmp, args.threads,
-                                            s, args.clock)
+                c = {label: per_sample_cost(binary, scene, args.lo, args.hi, tmp, args.threads,
+                                            s, args.measure)
                      for label, binary, s in order}
-                rows.append((i, t[a[0]], t[b[0]], t[a[0]] / t[b[0]]))
-                print(f"pair {i}: {a[0]} {t[a[0]] * 1e3:.2f} ms/spp  {b[0]} "
-                      f"{t[b[0]] * 1e3:.2f} ms/spp  ratio {rows[-1][3]:.4f}", flush=True)
+                rows.append((i, c[a[0]], c[b[0]], c[a[0]] / c[b[0]]))
+                if counting:
+                    print(f"pair {i}: {a[0]} {c[a[0]]:.0f} instructions/spp  {b[0]} "
+                          f"{c[b[0]]:.0f} instructions/spp  ratio {rows[-1][3]:.5f}", flush=True)
+                else:
+                    print(f"pair {i}: {a[0]} {c[a[0]] * 1e3:.2f} ms/spp  {b[0]} "
+                          f"{c[b[0]] * 1e3:.2f} ms/spp  ratio {rows[-1][3]:.4f}", flush=True)
         ratios = [r[3] for r in rows]
         gmean, lo_ci, hi_ci = geometric_mean_ci(ratios)
         stamp = datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
         what = (f"Patched {a[0]} / patched default" if setting
                 else "Patched (default variants) / unpatched")
-        table = (f"{what} render time per sample, scene "
-                 f"{args.scene} 320x240, {args.pairs} pairs, {args.lo}->{args.hi} spp, "
-                 f"{args.threads} thread(s), {args.clock} time ({stamp})\n\n"
-                 "| ratio min | ratio median | ratio max | geometric mean (95 % CI) |\n"
-                 "|---|---|---|---|\n"
-                 f"| {min(ratios):.4f} | {statistics.median(ratios):.4f} | {max(ratios):.4f} | "
-                 f"{gmean:.4f} ({lo_ci:.4f}–{hi_ci:.4f}) |\n")
+        unit = {"instructions": "instructions (callgrind Ir)", "cpu": "CPU time",
+                "wall": "wall time"}[args.measure]
+        table = (f"{what}, {unit} per sample, scene {args.scene} 320x240, {args.pairs} pairs, "
+                 f"({args.hi} spp - {args.lo} spp) / {args.hi - args.lo}, {args.threads} "
+                 f"thread(s) ({stamp})\n\n")
+        if counting:
+            table += (f"| {a[0]} instructions/spp | {b[0]} instructions/spp | ratio min | "
+                      "ratio median | ratio max |\n|---|---|---|---|---|\n"
+                      f"| {statistics.median(r[1] for r in rows):.0f} | "
+                      f"{statistics.median(r[2] for r in rows):.0f} | {min(ratios):.5f} | "
+                      f"{statistics.median(ratios):.5f} | {max(ratios):.5f} |\n")
+        else:
+            table += ("| ratio min | ratio median | ratio max | geometric mean (95 % CI) |\n"
+                      "|---|---|---|---|\n"
+                      f"| {min(ratios):.4f} | {statistics.median(ratios):.4f} | "
+                      f"{max(ratios):.4f} | {gmean:.4f} ({lo_ci:.4f}–{hi_ci:.4f}) |\n")
         print("\n" + table)
         with open(args.out / "pairs.csv.tmp", "w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["pair", "a_s_per_spp", "b_s_per_spp", "ratio"])
+            per = "per_spp" if counting else "s_per_spp"
+            w.writerow(["pair", f"a_{per}", f"b_{per}", "ratio"])
             w.writerows(rows)
         (args.out / "pairs.csv.tmp").replace(args.out / "pairs.csv")
         write_text_atomic(args.out / "summary.md", table)

@@ -1,9 +1,12 @@
 """At its defaults the patched build is upstream 4.3.2: the same pixels, bit for bit, on 20 random
 light rigs of 10 lights each (every light kind and shape, spreads, normalize, non-uniform scale,
-textured emission, lights in a volume, four kinds of world); and the same machine code for the
-light tree traversal (`scripts/check_default_code.py`)."""
+textured emission, lights in a volume, four kinds of world); the unpatched instruction stream
+for every default light tree function of the CPU kernel, and the unpatched layout of the
+integrator state and the kernel data (`scripts/check_default_code.py`, with negative
+controls)."""
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 
@@ -40,12 +43,107 @@ def test_default_renders_bit_identically(seed, tmp_path, patched, unpatched):
         f"{int((a != b).any(axis=2).sum())} pixels differ")
 
 
-def test_default_traversal_is_upstream_code():
-    """check_default_code.py: every default instantiation of the light tree functions has the
-    unpatched build's size and stack frame (patch 0017 gave them upstream's parameters: with the
-    extended traversal's null-pointer parameters GCC 12 on an AMD EPYC host inlined the node
-    importance into get_left_probability<false>, 1993 bytes against 645)."""
-    proc = subprocess.run([sys.executable, str(REPO / "scripts" / "check_default_code.py"),
-                           "--build", str(BUILD)], capture_output=True, text=True, timeout=300)
+CHECK = REPO / "scripts" / "check_default_code.py"
+
+
+def _check(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(CHECK), *args], capture_output=True, text=True,
+                          timeout=600)
+
+
+def test_default_build_is_upstream_code():
+    """check_default_code.py: every default light tree function has the unpatched instruction
+    stream (light_tree_sample and light_tree_pdf with the switch's instructions inserted), and
+    IntegratorStateCPU, KernelIntegrator and KernelData the unpatched layout."""
+    proc = _check("--build", str(BUILD))
     assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
-    assert "default traversal: OK" in proc.stdout
+    assert "default build: OK" in proc.stdout
+    for name in ("IntegratorStateCPU", "KernelIntegrator", "KernelData"):
+        assert re.search(rf"ccl::{name} .* same layout", proc.stdout), proc.stdout[-3000:]
+
+
+def test_the_layout_check_fails_on_the_oracle_build():
+    """Negative control: the oracle build keeps its probabilities in the integrator state (512
+    bytes more), so its IntegratorStateCPU must be reported."""
+    proc = _check("--build", str(BUILD), "--patched", "oracle")
+    assert proc.returncode == 1, proc.stdout[-3000:] + proc.stderr[-2000:]
+    assert re.search(r"ccl::IntegratorStateCPU +50536 .* 51048 .* DIFFERS", proc.stdout), \
+        proc.stdout[-3000:]
+    assert "light_oracle" in proc.stdout and "default build: FAILED" in proc.stdout
+
+
+# Stand-ins for kernel/light/tree.h: functions named as the light tree's, compiled as the
+# unpatched build (one template parameter) and as the patched one (`extended` added).
+STAND_IN = """
+#ifndef PATCHED
+#  define TEMPLATE template<bool in_volume_segment>
+#else
+#  define TEMPLATE template<bool in_volume_segment, bool extended = false>
+#endif
+#ifndef SCALE
+#  define SCALE 0.5f
+#endif
+namespace ccl {
+#ifdef SHIFT
+/* Code before the others: every address moves. */
+__attribute__((noinline)) float light_tree_unrelated(const float *x)
+{
+  return x[0] * x[1] + x[2] * 7.0f;
+}
+#endif
+TEMPLATE __attribute__((noinline)) float light_tree_emitter_importance(const float *x, int n)
+{
+  float s = 0.0f;
+  for (int i = 0; i < n; i++) {
+    s += (x[i] > 1.0f) ? x[i] * SCALE : x[i] * 3.0f;
+  }
+  return s;
+}
+TEMPLATE __attribute__((noinline)) float light_tree_node_importance(const float *x, int n)
+{
+  return light_tree_emitter_importance<in_volume_segment>(x, n) * 2.0f + 1.25f;
+}
+TEMPLATE __attribute__((noinline)) float light_tree_pdf(const float *x, int n)
+{
+  return light_tree_node_importance<in_volume_segment>(x, n) / (1.0f + n);
+}
+TEMPLATE __attribute__((noinline)) float light_tree_to_local_space(const float *x, int n)
+{
+  return n > 2 ? x[0] - x[1] : 0.75f;
+}
+TEMPLATE __attribute__((noinline)) float light_tree_sample(const float *x, int n)
+{
+  float p = 0.0f;
+  for (int i = 0; i < n; i++) {
+    p += light_tree_pdf<in_volume_segment>(x + i, n - i);
+  }
+  return p > 4.0f ? p : light_tree_to_local_space<in_volume_segment>(x, n);
+}
+float entry(const float *x, int n)
+{
+  return light_tree_sample<true>(x, n) + light_tree_sample<false>(x, n);
+}
+}  // namespace ccl
+"""
+
+
+@pytest.mark.parametrize("flags, passes", [
+    (["-DPATCHED"], True),                      # the same code, other template names
+    (["-DPATCHED", "-DSHIFT"], True),           # the same code at other addresses
+    (["-DPATCHED", "-DSCALE=0.25f"], False),    # one constant differs
+    (["-DPATCHED", "-O1"], False),              # other instructions
+])
+def test_the_instruction_check_on_objects_that_differ(tmp_path, flags, passes):
+    """Negative controls of the instruction comparison on two small objects (g++ -O2):
+    addresses and template names are normalised away, a changed constant or other code is
+    reported."""
+    source = tmp_path / "tree.cpp"
+    source.write_text(STAND_IN)
+    objects = []
+    for name, extra in (("unpatched", []), ("patched", flags)):
+        objects.append(tmp_path / f"{name}.o")
+        subprocess.run(["g++", "-std=c++17", "-O2", *extra, "-c", str(source), "-o",
+                        str(objects[-1])], check=True)
+    proc = _check("--objects", *map(str, objects))
+    assert proc.returncode == (0 if passes else 1), proc.stdout[-3000:] + proc.stderr[-2000:]
+    assert ("default build: OK" if passes else "DIFFERS") in proc.stdout, proc.stdout[-3000:]

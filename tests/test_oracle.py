@@ -2,11 +2,14 @@
 the tree where the tree's bounds are poor, and refused with one line where it cannot run."""
 from __future__ import annotations
 
+import re
+import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from conftest import BUILD
 from light_tree_ab import compare, runner
 from scenes import builtin_scenes
 from light_tree_ab.export.xml_writer import CyclesXML, light_tfm
@@ -92,9 +95,11 @@ def test_the_mixture_ends_are_the_tree_and_tree_off(tmp_path, oracle, patched):
 
 def test_a_tree_share_needs_the_oracle_and_lies_in_0_1(tmp_path, oracle, patched):
     scene = builtin_scenes.write_scene("figure1", tmp_path / "scene.xml", 16, 12)
-    for binary in (oracle, patched):
-        with pytest.raises(runner.RenderError,
-                           match="light_selection_tree_share needs light_selection_oracle"):
+    # Other builds have no such socket: their XML reader refuses the attribute.
+    for binary, message in ((oracle, "light_selection_tree_share needs light_selection_oracle"),
+                            (patched, "light_selection_tree_share needs Cycles built with "
+                                      "WITH_CYCLES_LIGHT_SELECTION_ORACLE")):
+        with pytest.raises(runner.RenderError, match=message):
             runner.render(runner.RenderJob(scene, tmp_path / "a.exr", 1, 0, binary=binary,
                                            extra_integrator={"light_selection_tree_share": 0.5}))
     for bad in (1.5, -0.5):
@@ -135,9 +140,34 @@ def test_more_lights_than_the_oracle_weighs_is_an_error(tmp_path, oracle):
 
 def test_the_oracle_needs_its_build_and_the_tree(tmp_path, oracle, patched):
     scene = _points(tmp_path / "scene.xml", 4)
-    with pytest.raises(runner.RenderError, match="WITH_CYCLES_LIGHT_SELECTION_ORACLE"):
-        runner.render(runner.RenderJob(scene, tmp_path / "x.exr", 1, 0, binary=patched,
-                                       extra_integrator=ORACLE))
+    # Refused, also where it is off: builds without the oracle have no such socket, and an
+    # attribute the reader does not know would otherwise be ignored.
+    for value in (True, False):
+        with pytest.raises(runner.RenderError, match="light_selection_oracle needs Cycles built "
+                                                     "with WITH_CYCLES_LIGHT_SELECTION_ORACLE"):
+            runner.render(runner.RenderJob(scene, tmp_path / "x.exr", 1, 0, binary=patched,
+                                           extra_integrator={"light_selection_oracle": value}))
     with pytest.raises(runner.RenderError, match="needs use_light_tree"):
         runner.render(runner.RenderJob(scene, tmp_path / "y.exr", 1, 0, binary=oracle,
                                        extra_integrator={**ORACLE, "use_light_tree": False}))
+
+
+def test_the_oracle_build_gtests_pass():
+    """The oracle build's copy of `scene_light_oracle_test` (patch 0022): there the light manager
+    refuses instanced emissive meshes (their instances share one set of triangle emitters,
+    which carry the first instance's object, so the oracle would sample the first instance
+    only) and weighs meshes of their own. Cycles XML has no instancing, so only a scene built
+    through the API, as the GoogleTest builds it, has them. `make build` builds the series'
+    GoogleTests in build/patched only; this builds the one executable in build/oracle (the
+    libraries are there, ccache has the rest)."""
+    target = "bin/tests/cycles_scene_light_oracle_test"
+    build = subprocess.run(["ninja", "-C", str(BUILD / "oracle"), target], capture_output=True,
+                           text=True, timeout=1800)
+    assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-2000:]
+    proc = subprocess.run([str(BUILD / "oracle" / target)], capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-2000:]
+    for name in ("sockets_only_in_its_build", "instanced_emissive_mesh_is_refused",
+                 "meshes_of_their_own_are_weighed"):
+        assert re.search(rf"\[       OK \] LightOracle_?\.{name}", proc.stdout), \
+            proc.stdout[-3000:]
