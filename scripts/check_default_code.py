@@ -87,7 +87,8 @@ CCL_NAMESPACE_END
 class Instruction:
     address: int
     text: str                       # mnemonic and operands, normalised but for branch targets
-    target: int | None = None       # address of an intra-function branch target
+    # Addresses of intra-function branch targets: a branch's, or a jump table's entries.
+    targets: list[int] = field(default_factory=list)
     relocs: list[tuple[int, str, str]] = field(default_factory=list)  # (offset, type, target)
 
 
@@ -95,6 +96,7 @@ class Instruction:
 class Function:
     name: str
     start: int
+    section: str
     instructions: list[Instruction] = field(default_factory=list)
     size: int = 0
 
@@ -107,9 +109,11 @@ def _strip_clone(name: str) -> str:
 
 class Elf:
     """The sections and symbols of an ELF64 little-endian relocatable object, enough to read the
-    constants its code loads."""
+    constants its code loads and the jump tables it indexes."""
 
     def __init__(self, path: Path):
+        self.path = path
+        self._data_relocations = None
         self.data = data = path.read_bytes()
         if data[:4] != b"\x7fELF" or data[4] != 2 or data[5] != 1:
             raise ValueError(f"{path}: not an ELF64 little-endian object")
@@ -128,6 +132,23 @@ class Elf:
                 name, _, _, shndx, value, _ = struct.unpack_from("<IBBHQQ", data, h[4] + k * 24)
                 if name:
                     self.symbols.setdefault(self._string(strings, name), []).append((shndx, value))
+
+    def data_relocations(self) -> dict[str, dict[int, tuple[str, str]]]:
+        """The relocations of the object's data sections: section -> offset -> (type, value)."""
+        if self._data_relocations is None:
+            out = subprocess.run(["objdump", "-r", str(self.path)], capture_output=True, text=True,
+                                 check=True).stdout
+            self._data_relocations: dict[str, dict[int, tuple[str, str]]] = {}
+            current = None
+            for line in out.splitlines():
+                head = re.match(r"^RELOCATION RECORDS FOR \[(.*)\]:$", line)
+                if head:
+                    current = self._data_relocations.setdefault(head.group(1), {})
+                    continue
+                entry = re.match(r"^([0-9a-f]+) (R_X86_64_\w+)\s+(.*)$", line)
+                if entry and current is not None:
+                    current[int(entry.group(1), 16)] = (entry.group(2), entry.group(3).strip())
+        return self._data_relocations
 
     def _string(self, table: int, offset: int) -> str:
         end = self.data.index(b"\0", table + offset)
@@ -149,6 +170,7 @@ class Elf:
         return self.data[h[4] + start:h[4] + start + size]
 
 
+_SECTION = re.compile(r"^Disassembly of section (\S+):$")
 _HEAD = re.compile(r"^([0-9a-f]+) <(.*)>:$")
 _INSN = re.compile(r"^\s*([0-9a-f]+):\t(.*)$")
 _RELOC = re.compile(r"^\s*([0-9a-f]+): (R_X86_64_\w+)\s+(.*)$")
@@ -160,11 +182,16 @@ def _functions(obj: Path) -> dict[str, Function]:
                          capture_output=True, text=True, check=True).stdout
     functions: dict[str, Function] = {}
     current: Function | None = None
+    section = ""
     for line in out.splitlines():
+        in_section = _SECTION.match(line)
+        if in_section:
+            section = in_section.group(1)
+            continue
         head = _HEAD.match(line)
         if head:
             name = _strip_clone(head.group(2))
-            current = Function(name, int(head.group(1), 16))
+            current = Function(name, int(head.group(1), 16), section)
             if name in functions:  # the same name twice (e.g. two clones): keep both apart
                 name = f"{name} #{sum(n.startswith(name) for n in functions)}"
             functions[name] = current
@@ -202,18 +229,25 @@ def _normalise(f: Function, elf: Elf, rename) -> list[Instruction]:
         text = re.sub(r"\s+#.*$", "", insn.text)  # objdump's comments: addresses
         text = re.sub(r"\s+", " ", text)
         end = f.instructions[k + 1].address if k + 1 < len(f.instructions) else None
-        target = None
+        targets: list[int] = []
         if insn.relocs:
             names = []
             for offset, kind, sym in insn.relocs:
                 m = re.match(r"^(.*?)([+-]0x[0-9a-f]+)?$", sym)
                 base, addend = m.group(1), int(m.group(2) or "0", 16)
                 value = None
+                table: list[int] = []
                 if kind == "R_X86_64_PC32" and end is not None:
                     # The CPU reads at S + A + (end of instruction - field offset).
                     value = elf.constant(base, addend + end - offset)
+                    if value is None and base.startswith(".rodata"):
+                        table = _jump_table(f, elf, base, addend + end - offset)
                 if value is not None:
                     names.append(f"{kind} const:{value.hex()}")
+                elif table:
+                    # A jump table: its entries are compared as branch targets.
+                    names.append(f"{kind} jump table of {len(table)}")
+                    targets += table
                 else:
                     names.append(f"{kind} {rename(_strip_clone(base))}"
                                  f"{'' if kind.endswith('PLT32') else m.group(2) or ''}")
@@ -227,46 +261,93 @@ def _normalise(f: Function, elf: Elf, rename) -> list[Instruction]:
                 dest = _strip_clone(branch.group(3))
                 address = int(branch.group(2), 16)
                 if dest == f.name and f.start <= address <= f.start + f.size:
-                    target = address
+                    targets = [address]
                     text = branch.group(1) + "<.>"
                 else:
                     text = f"{branch.group(1)}<{rename(dest)}{branch.group(4) or ''}>"
-        result.append(Instruction(insn.address, text.strip(), target))
+        result.append(Instruction(insn.address, text.strip(), targets))
     kept = [i.address for i in result]
     for i in result:
-        if i.target is not None and i.target not in kept:
-            i.target = next((a for a in kept if a > i.target), None)
+        i.targets = [t if t in kept else next((a for a in kept if a > t), -1) for t in i.targets]
     return result
 
 
-def compare_streams(u: list[Instruction], p: list[Instruction], insertions_allowed: bool
-                    ) -> tuple[bool, str]:
-    """Whether the patched stream `p` is the unpatched `u`, or (`insertions_allowed`) `u` with
-    instructions inserted and every branch of `u` going to the same instruction in `p`."""
+def _jump_table(f: Function, elf: Elf, section: str, start: int) -> list[int]:
+    """The targets of the jump table at `start` in `section` that `f` indexes: the entries
+    `.long target - table`, each a relocation against f's section whose value, less the
+    entry's distance from the table, is the target; read while they land in `f`."""
+    relocs = elf.data_relocations().get(section, {})
+    addresses = {i.address for i in f.instructions}
+    targets = []
+    while True:
+        entry = relocs.get(start + 4 * len(targets))
+        if entry is None or entry[0] != "R_X86_64_PC32":
+            break
+        m = re.match(r"^(\S+?)\+0x([0-9a-f]+)$", entry[1])
+        if not m or m.group(1) != f.section:
+            break
+        target = int(m.group(2), 16) - 4 * len(targets)
+        if target not in addresses:
+            break
+        targets.append(target)
+    return targets
+
+
+def compare_streams(u: list[Instruction], p: list[Instruction]) -> tuple[bool, str]:
+    """Whether the patched stream `p` is the unpatched `u`: the same instructions in the same
+    order, every branch going to the same instruction."""
     sm = difflib.SequenceMatcher(None, [i.text for i in u], [i.text for i in p], autojunk=False)
     mapping: dict[int, int] = {}
-    inserted = 0
     for tag, i1, i2, j1, j2 in sm.get_opcodes():
         if tag == "equal":
             mapping.update({i1 + k: j1 + k for k in range(i2 - i1)})
-        elif tag == "insert" and insertions_allowed:
-            inserted += j2 - j1
-        else:
-            what = {"replace": "changed", "delete": "removed", "insert": "inserted"}[tag]
-            first = u[i1].text if i1 < len(u) else p[j1].text
-            return False, (f"{max(i2 - i1, j2 - j1)} instruction(s) {what} at unpatched "
-                           f"instruction {i1} ({first})")
+            continue
+        what = {"replace": "changed", "delete": "removed", "insert": "inserted"}[tag]
+        first = u[i1].text if i1 < len(u) else p[j1].text
+        return False, (f"{max(i2 - i1, j2 - j1)} instruction(s) {what} at unpatched "
+                       f"instruction {i1} ({first})")
     u_index = {insn.address: k for k, insn in enumerate(u)}
     p_index = {insn.address: k for k, insn in enumerate(p)}
     for k, insn in enumerate(u):
-        if insn.target is None:
+        if not insn.targets:
             continue
         pk = mapping[k]
-        if u_index.get(insn.target) is None or p[pk].target is None:
-            return False, f"branch at unpatched instruction {k} ({insn.text}): no target"
-        if mapping.get(u_index[insn.target]) != p_index.get(p[pk].target):
-            return False, f"branch at unpatched instruction {k} ({insn.text}) goes elsewhere"
-    return True, (f"{inserted} inserted" if inserted else "same")
+        if len(insn.targets) != len(p[pk].targets):
+            return False, f"branch at unpatched instruction {k} ({insn.text}): other targets"
+        for ut, pt in zip(insn.targets, p[pk].targets):
+            if u_index.get(ut) is None or mapping.get(u_index[ut]) != p_index.get(pt):
+                return False, (f"branch at unpatched instruction {k} ({insn.text}) goes "
+                               f"elsewhere")
+    return True, "same"
+
+
+def _references(stream: list[Instruction]) -> set[str]:
+    """What a stream calls, jumps to outside itself or loads through a relocation."""
+    refs = set()
+    for insn in stream:
+        for ref in re.findall(r"\[([^]]*)\]$", insn.text):
+            refs.update(r for r in ref.split("; ") if "jump table" not in r)
+        branch = re.search(r"<([^.][^>]*|[^>]{2,}.*)>$", insn.text)
+        if branch and not insn.targets:
+            refs.add(branch.group(1))
+    return refs
+
+
+def compare_dispatching(u: list[Instruction], p: list[Instruction]) -> tuple[bool, str]:
+    """For the two functions that hold the switch, whose patched code GCC allocates and
+    schedules differently: whether the patched one references what the unpatched one does and,
+    besides, only the extended traversal's entry points; and how many instructions differ."""
+    u_refs, p_refs = _references(u), _references(p)
+    missing = sorted(u_refs - p_refs)
+    extra = sorted(r for r in p_refs - u_refs if not re.search(r"light_tree_\w+_extended<", r))
+    entry = [r for r in p_refs - u_refs if re.search(r"light_tree_\w+_extended<", r)]
+    sm = difflib.SequenceMatcher(None, [i.text for i in u], [i.text for i in p], autojunk=False)
+    same = sum(b.size for b in sm.get_matching_blocks())
+    how = (f"holds the switch: {len(p) - same} of {len(p)} instructions not in the unpatched "
+           f"stream, calls {len(entry)} entry point(s) more")
+    if missing or extra or len(entry) != 1:
+        return False, (how + f"; references missing: {missing[:3]}, extra: {extra[:3]}")
+    return True, how
 
 
 def _split(name: str) -> tuple[str, list[str], str]:
@@ -327,14 +408,21 @@ def check_instructions(unpatched_obj: Path, patched_obj: Path, failures: list[st
         p = patched[c]
         us = _normalise(u, u_elf, lambda s: s)
         ps = _normalise(p, p_elf, rename)
-        ok, how = compare_streams(us, ps, _split(name)[0] in DISPATCHING)
+        dispatching = _split(name)[0].split(" ")[-1] in DISPATCHING
+        ok, how = (compare_dispatching if dispatching else compare_streams)(us, ps)
         print(f"{short:64s} {len(us):12d} {len(ps):8d}   {how if ok else 'DIFFERS: ' + how}")
         if not ok:
             failures.append(f"{short}: {how}")
-    print("\nPatched light tree functions with no unpatched twin (extended instantiations, the "
-          "switch's out-of-line entry points, functions the unpatched compiler inlined):")
-    for name in sorted(n for n in patched if TREE_FUNCTION.search(n) and n not in seen):
+    unseen = sorted(n for n in patched if TREE_FUNCTION.search(n) and n not in seen)
+    default = [n for n in unseen if _split(n)[1][-1:] == ["false"] and "_extended<" not in n]
+    print("\nDefault light tree functions out of line in the patched kernel only (the unpatched "
+          "one inlines them; not compared):")
+    for name in default:
         print(f"  {len(patched[name].instructions):6d} instructions  {name.split('(')[0]}")
+    print("\nThe extended traversal's functions and entry points (no unpatched twin):")
+    for name in unseen:
+        if name not in default:
+            print(f"  {len(patched[name].instructions):6d} instructions  {name.split('(')[0]}")
     print("\nOther kernel functions whose size differs (inlining decisions move with the "
           "callees' sizes; not checked):")
     for name in sorted(n for n in unpatched if not TREE_FUNCTION.search(n)):
@@ -573,8 +661,9 @@ def main(argv: list[str]) -> int:
         for f in failures:
             print(f"  {f}")
         return 1
-    print("\ndefault build: OK (every light tree function has the unpatched instruction stream, "
-          "light_tree_sample and light_tree_pdf with the switch's instructions inserted"
+    print("\ndefault build: OK (every light tree function the unpatched kernel has out of line has "
+          "the unpatched instruction stream, but light_tree_sample and light_tree_pdf, which "
+          "hold the switch and reference what the unpatched ones do and one entry point more"
           + ("" if args.objects else
              "; IntegratorStateCPU, KernelIntegrator, KernelData, KernelLight, KernelLightTreeNode "
              "and KernelLightTreeEmitter have the unpatched layout, KernelGlobalsCPU with members "

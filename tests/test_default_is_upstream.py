@@ -109,7 +109,29 @@ TEMPLATE __attribute__((noinline)) float light_tree_pdf(const float *x, int n)
 }
 TEMPLATE __attribute__((noinline)) float light_tree_to_local_space(const float *x, int n)
 {
-  return n > 2 ? x[0] - x[1] : 0.75f;
+  switch (n) { /* A jump table. */
+    case 0:
+      return x[0] * 3.0f;
+#ifndef SWAP
+    case 1:
+      return x[1] - x[2];
+    case 2:
+      return x[2] + 5.0f;
+#else
+    case 2:
+      return x[1] - x[2];
+    case 1:
+      return x[2] + 5.0f;
+#endif
+    case 3:
+      return x[3] * x[0];
+    case 4:
+      return x[4] / 7.0f;
+    case 5:
+      return -x[5];
+    default:
+      return 0.75f;
+  }
 }
 TEMPLATE __attribute__((noinline)) float light_tree_sample(const float *x, int n)
 {
@@ -131,12 +153,13 @@ float entry(const float *x, int n)
     (["-DPATCHED"], True),                      # the same code, other template names
     (["-DPATCHED", "-DSHIFT"], True),           # the same code at other addresses
     (["-DPATCHED", "-DSCALE=0.25f"], False),    # one constant differs
+    (["-DPATCHED", "-DSWAP"], False),           # two entries of a jump table swapped
     (["-DPATCHED", "-O1"], False),              # other instructions
 ])
 def test_the_instruction_check_on_objects_that_differ(tmp_path, flags, passes):
     """Negative controls of the instruction comparison on two small objects (g++ -O2):
-    addresses and template names are normalised away, a changed constant or other code is
-    reported."""
+    addresses and template names are normalised away; a changed constant, a jump table's
+    entries swapped or other code is reported."""
     source = tmp_path / "tree.cpp"
     source.write_text(STAND_IN)
     objects = []
