@@ -7,8 +7,9 @@ The cost per sample is a difference over the whole process, c(S_hi) − c(S_lo) 
 samples, so scene loading, kernel set-up and the tree build cancel and both binaries are measured
 the same way (the unpatched one does not print its render time). c is by default the number of
 instructions the process executes (`--measure instructions`: valgrind's callgrind, its total
-Ir, at 16 and 64 samples): it does not depend on what else runs on the machine, and it moves by
-about 0.2 % between runs of one binary (thread scheduling). `--measure cpu` takes the render
+Ir, at 16 and 64 samples, 80x60 pixels, as a render runs about 50 times slower under callgrind):
+it does not depend on what else runs on the machine, and it moves little between runs of one
+binary (thread scheduling). `--measure cpu` takes the render
 process's CPU time (user + system, from the OS's accounting of the finished child) and `wall`
 the wall clock, at 4 and 36 samples: both move by several percent between runs on a shared
 machine, as much as the differences this measures. Each pair is (measured, baseline) in
@@ -17,7 +18,8 @@ ratios with a 95 % confidence interval (t over the log ratios), and for instruct
 instructions per sample of each.
 
     python scripts/bench_overhead.py [--pairs 2] [--lo 16] [--hi 64] [--threads 1] [--out DIR]
-        [--scene figure1] [--variant light_tree_energy=exact] [--measure instructions|cpu|wall]
+        [--scene figure1] [--width 80 --height 60] [--variant light_tree_energy=exact]
+        [--measure instructions|cpu|wall]
 """
 from __future__ import annotations
 
@@ -126,6 +128,10 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--threads", type=int, default=1,
                     help="render threads (1 leaves a core for the rest of the machine: less noise)")
     ap.add_argument("--scene", default="figure1", choices=sorted(builtin_scenes.SCENES))
+    ap.add_argument("--width", type=int, default=None,
+                    help="image width (default 80 for instructions, 320 for times)")
+    ap.add_argument("--height", type=int, default=None,
+                    help="image height (default 60 for instructions, 240 for times)")
     ap.add_argument("--variant", default=None, metavar="SOCKET=VALUE",
                     help="measure this variant of the patched build against its defaults instead "
                          "of the defaults against the unpatched build")
@@ -138,6 +144,10 @@ def main(argv: list[str]) -> int:
     args.pairs = args.pairs if args.pairs is not None else (2 if counting else 9)
     args.lo = args.lo if args.lo is not None else (16 if counting else 4)
     args.hi = args.hi if args.hi is not None else (64 if counting else 36)
+    # Under callgrind a render runs about 50 times slower: a smaller image, the same per-pixel
+    # work (the light tree runs once per shading point, whatever the resolution).
+    args.width = args.width if args.width is not None else (80 if counting else 320)
+    args.height = args.height if args.height is not None else (60 if counting else 240)
     if not 0 < args.lo < args.hi or args.pairs < 1:
         ap.error("need 0 < --lo < --hi and --pairs >= 1")
     if counting and shutil.which("valgrind") is None:
@@ -161,7 +171,8 @@ def main(argv: list[str]) -> int:
         rows = []
         with tempfile.TemporaryDirectory() as tmp_name:
             tmp = Path(tmp_name)
-            scene = builtin_scenes.write_scene(args.scene, tmp / "scene.xml")
+            scene = builtin_scenes.write_scene(args.scene, tmp / "scene.xml", args.width,
+                                               args.height)
             for i in range(args.pairs):
                 order = [a, b] if i % 2 == 0 else [b, a]
                 c = {label: per_sample_cost(binary, scene, args.lo, args.hi, tmp, args.threads,
@@ -181,7 +192,8 @@ def main(argv: list[str]) -> int:
                 else "Patched (default variants) / unpatched")
         unit = {"instructions": "instructions (callgrind Ir)", "cpu": "CPU time",
                 "wall": "wall time"}[args.measure]
-        table = (f"{what}, {unit} per sample, scene {args.scene} 320x240, {args.pairs} pairs, "
+        table = (f"{what}, {unit} per sample, scene {args.scene} {args.width}x{args.height}, "
+                 f"{args.pairs} pairs, "
                  f"({args.hi} spp - {args.lo} spp) / {args.hi - args.lo}, {args.threads} "
                  f"thread(s) ({stamp})\n\n")
         if counting:

@@ -1,30 +1,35 @@
 #!/usr/bin/env python3
 """Check that the patched build at its defaults runs the unpatched light tree code on the
-unpatched data layout.
+unpatched data layout, as far as a comparison of the two CPU kernel objects can tell.
 
 1. Instructions. The series specialises the traversal at compile time: every light tree
    function has a template parameter `extended`, and `light_tree_sample()` / `light_tree_pdf()`
    switch to the `extended` instantiation only where the scene needs it (`kernel/light/tree.h`).
-   For every light tree function of the unpatched CPU kernel object, this compares its
-   instruction stream (`objdump -d -r`) with that of the patched kernel's `extended = false`
+   For every light tree function the unpatched CPU kernel object has out of line, this compares
+   its instruction stream (`objdump -d -r`) with that of the patched kernel's `extended = false`
    instantiation, instruction by instruction, after normalising what differs between two objects
-   without changing what runs: addresses (branch targets become the index of the instruction
-   they jump to), the addresses relocations fill in (a call or a data reference becomes the
-   symbol it names, the patched default instantiations' names mapped to the unpatched ones, and a
-   constant of a `.rodata.cstN` section becomes its bytes), and GCC's clone numbers. Every
-   function must be the same, except that `light_tree_sample` and `light_tree_pdf` hold the
-   switch: their patched stream must be the unpatched one with instructions inserted (a
-   load of `light_tree_extended`, a test and branch, the call of the entry point and what moves
-   its arguments), none removed or changed, every branch of the unpatched stream going to the
-   same instruction.
-2. Layout. `IntegratorStateCPU`, `KernelIntegrator` and `KernelData` of both builds, from the
+   without changing what runs: branch targets become the instruction they jump to, the field a
+   relocation fills in becomes the symbol it names (the patched default instantiations' names
+   mapped to the unpatched ones), a constant of a `.rodata.cstN` section becomes its bytes, a
+   jump table becomes the instructions its entries reach, GCC's clone numbers are dropped, and
+   so are the no-ops that align branch targets. Every function must be the same, except
+   `light_tree_sample` and `light_tree_pdf`, which hold the switch: GCC allocates registers and
+   schedules them differently around it, so for them the check is that the patched function
+   references (calls, and loads through relocations) what the unpatched one does and one entry
+   point of the extended traversal besides, and it prints how many of their instructions are
+   not in the unpatched stream. Default instantiations that only the patched kernel has out of
+   line (the unpatched one inlines them) are listed, not compared.
+2. Layout. `IntegratorStateCPU`, `KernelIntegrator`, `KernelData`, `KernelGlobalsCPU`,
+   `KernelLight`, `KernelLightTreeNode` and `KernelLightTreeEmitter` of both builds, from the
    DWARF of a small file that includes the kernel headers, compiled with the flags of each
-   build's kernel object and `-g` (`gdb ptype /o`): the same size, every unpatched member at the
-   same offset with the same type and size, and members the patched build adds only where the
-   unpatched one has padding (a `pad` member, a hole, the tail).
+   build's kernel object and `-g -O0` (`gdb ptype /o`): the same size, every unpatched member
+   (nested structs expanded, arrays of structs by their first element) at the same offset with
+   the same type and size, and members the patched build adds only where the unpatched one has
+   padding (a `pad` member, a hole, the tail); `KernelGlobalsCPU` may have members appended.
 
-It prints the comparison, then the other kernel functions whose size differs (not checked:
-inlining decisions outside the tree move with their callees' sizes), and exits 1 after
+Not checked: the GPU kernels, the host code, and kernel functions outside the light tree.
+It prints the comparison, then the other kernel functions whose size differs (inlining
+decisions outside the tree move with their callees' sizes), and exits 1 after
 "default build: FAILED" where a check fails.
 
     python scripts/check_default_code.py [--build build] [--patched patched]
@@ -339,8 +344,8 @@ def compare_dispatching(u: list[Instruction], p: list[Instruction]) -> tuple[boo
     besides, only the extended traversal's entry points; and how many instructions differ."""
     u_refs, p_refs = _references(u), _references(p)
     missing = sorted(u_refs - p_refs)
-    extra = sorted(r for r in p_refs - u_refs if not re.search(r"light_tree_\w+_extended<", r))
-    entry = [r for r in p_refs - u_refs if re.search(r"light_tree_\w+_extended<", r)]
+    extra = sorted(r for r in p_refs - u_refs if not re.search(r"light_tree_\w+_extended\b", r))
+    entry = [r for r in p_refs - u_refs if re.search(r"light_tree_\w+_extended\b", r)]
     sm = difflib.SequenceMatcher(None, [i.text for i in u], [i.text for i in p], autojunk=False)
     same = sum(b.size for b in sm.get_matching_blocks())
     how = (f"holds the switch: {len(p) - same} of {len(p)} instructions not in the unpatched "
@@ -661,13 +666,13 @@ def main(argv: list[str]) -> int:
         for f in failures:
             print(f"  {f}")
         return 1
-    print("\ndefault build: OK (every light tree function the unpatched kernel has out of line has "
-          "the unpatched instruction stream, but light_tree_sample and light_tree_pdf, which "
+    print("\ndefault build: OK (every light tree function the unpatched kernel has out of line "
+          "has the unpatched instruction stream, but light_tree_sample and light_tree_pdf, which "
           "hold the switch and reference what the unpatched ones do and one entry point more"
           + ("" if args.objects else
-             "; IntegratorStateCPU, KernelIntegrator, KernelData, KernelLight, KernelLightTreeNode "
-             "and KernelLightTreeEmitter have the unpatched layout, KernelGlobalsCPU with members "
-             "appended")
+             "; IntegratorStateCPU, KernelIntegrator, KernelData, KernelLight, "
+             "KernelLightTreeNode and KernelLightTreeEmitter have the unpatched layout, "
+             "KernelGlobalsCPU with members appended")
           + ")")
     return 0
 

@@ -191,3 +191,15 @@ def test_overhead_geometric_mean_ci():
     assert lo == pytest.approx(2.0 / math.exp(12.71 * math.log(4.0) / math.sqrt(2) / math.sqrt(2)))
     assert hi == pytest.approx(2.0 * math.exp(12.71 * math.log(4.0) / math.sqrt(2) / math.sqrt(2)))
     assert all(math.isnan(v) for v in geometric_mean_ci([1.0, -0.5]))
+
+
+def test_overhead_callgrind_total():
+    """bench_overhead.py --measure instructions reads the total Ir of callgrind's output file."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    from bench_overhead import callgrind_total
+    from light_tree_ab import runner
+    head = "version: 1\ncreator: callgrind-3.19.0\ncmd: cycles\nevents: Ir\n"
+    assert callgrind_total(head + "fn=main\n0 12\nsummary: 4521\ntotals: 4521\n") == 4521
+    assert callgrind_total(head + "summary: 98765432101\n") == 98765432101
+    with pytest.raises(runner.RenderError, match="no totals line"):
+        callgrind_total(head + "fn=main\n0 12\n")

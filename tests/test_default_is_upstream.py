@@ -73,7 +73,8 @@ def test_the_layout_check_fails_on_the_oracle_build():
 
 
 # Stand-ins for kernel/light/tree.h: functions named as the light tree's, compiled as the
-# unpatched build (one template parameter) and as the patched one (`extended` added).
+# unpatched build (one template parameter) and as the patched one (`extended` added, and the
+# switch to the extended traversal's entry points in light_tree_sample and light_tree_pdf).
 STAND_IN = """
 #ifndef PATCHED
 #  define TEMPLATE template<bool in_volume_segment>
@@ -84,6 +85,20 @@ STAND_IN = """
 #  define SCALE 0.5f
 #endif
 namespace ccl {
+#ifdef PATCHED
+/* The switch to the extended traversal, as in the series: a flag read through a pointer the
+ * function has (the kernel's `kernel_data.integrator.light_tree_extended`). */
+__attribute__((noinline)) float light_tree_sample_extended(const float *x, int n);
+__attribute__((noinline)) float light_tree_pdf_extended(const float *x, int n);
+#  define SWITCH(entry) \
+    if constexpr (!extended) { \
+      if (x[-1] != 0.0f) { \
+        return entry(x, n); \
+      } \
+    }
+#else
+#  define SWITCH(entry)
+#endif
 #ifdef SHIFT
 /* Code before the others: every address moves. */
 __attribute__((noinline)) float light_tree_unrelated(const float *x)
@@ -105,6 +120,7 @@ TEMPLATE __attribute__((noinline)) float light_tree_node_importance(const float 
 }
 TEMPLATE __attribute__((noinline)) float light_tree_pdf(const float *x, int n)
 {
+  SWITCH(light_tree_pdf_extended)
   return light_tree_node_importance<in_volume_segment>(x, n) / (1.0f + n);
 }
 TEMPLATE __attribute__((noinline)) float light_tree_to_local_space(const float *x, int n)
@@ -135,6 +151,12 @@ TEMPLATE __attribute__((noinline)) float light_tree_to_local_space(const float *
 }
 TEMPLATE __attribute__((noinline)) float light_tree_sample(const float *x, int n)
 {
+  SWITCH(light_tree_sample_extended)
+#ifdef EXTRA_CALL
+  if (n > 100) {
+    return light_tree_node_importance<in_volume_segment, true>(x, n);
+  }
+#endif
   float p = 0.0f;
   for (int i = 0; i < n; i++) {
     p += light_tree_pdf<in_volume_segment>(x + i, n - i);
@@ -150,16 +172,18 @@ float entry(const float *x, int n)
 
 
 @pytest.mark.parametrize("flags, passes", [
-    (["-DPATCHED"], True),                      # the same code, other template names
-    (["-DPATCHED", "-DSHIFT"], True),           # the same code at other addresses
+    (["-DPATCHED"], True),                      # the same code, other names, the switch
+    (["-DPATCHED", "-DSHIFT"], True),           # the same at other addresses
+    (["-DPATCHED", "-DEXTRA_CALL"], False),     # an entry point calls an extended function
     (["-DPATCHED", "-DSCALE=0.25f"], False),    # one constant differs
     (["-DPATCHED", "-DSWAP"], False),           # two entries of a jump table swapped
     (["-DPATCHED", "-O1"], False),              # other instructions
 ])
 def test_the_instruction_check_on_objects_that_differ(tmp_path, flags, passes):
     """Negative controls of the instruction comparison on two small objects (g++ -O2):
-    addresses and template names are normalised away; a changed constant, a jump table's
-    entries swapped or other code is reported."""
+    addresses and template names are normalised away, and the entry points may hold the switch;
+    an entry point that calls more, a changed constant, two cases of a jump table swapped or
+    other code is reported."""
     source = tmp_path / "tree.cpp"
     source.write_text(STAND_IN)
     objects = []
