@@ -1,5 +1,5 @@
 # Light Tree A/B. `make demo` runs the main job, `make test` runs every test; each sets up what
-# it needs (Debian packages, base source, both Cycles builds, the Python venv), idempotently.
+# it needs (Debian packages, base source, the three Cycles builds: unpatched, patched, oracle, the Python venv), idempotently.
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -69,7 +69,7 @@ fidelity: build venv
 	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/fidelity.py blend_files/*.blend \
 	  --json results/fidelity/fidelity.json
 
-# The panel in a real Blender window (Debian trixie's blender in the cached root, ~2 GB).
+# The panel in a real Blender window (Debian trixie's blender in the cached root, 1.8 GB).
 screenshot: extension
 	scripts/screenshot.sh
 
