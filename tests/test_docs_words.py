@@ -66,3 +66,34 @@ def test_docs_index_lists_every_page():
     pages = {p.name for p in (ROOT / "docs").glob("*.md")} - {"README.md"}
     assert pages - listed == set(), f"not in docs/README.md: {sorted(pages - listed)}"
     assert listed - pages == set(), f"docs/README.md links missing pages: {sorted(listed - pages)}"
+
+
+def _anchors(page: Path) -> set[str]:
+    """GitHub's anchors of a page's headings: lower case, punctuation dropped, spaces to '-'."""
+    heads = re.findall(r"^#+ (.*)$", page.read_text(encoding="utf-8"), flags=re.MULTILINE)
+    return {re.sub(r"[^\w\- ]", "", h.strip().lower()).replace(" ", "-") for h in heads}
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: str(p.relative_to(ROOT)))
+def test_links_between_pages_resolve(page):
+    """Pages were split and removed: every relative link names a file that exists, and an
+    anchor in a Markdown page names one of its headings."""
+    broken = []
+    for target in re.findall(r"\]\(([^)\s]+)\)", page.read_text(encoding="utf-8")):
+        if re.match(r"[a-z]+:", target):
+            continue
+        path, _, anchor = target.partition("#")
+        linked = (page.parent / path) if path else page
+        if not linked.exists():
+            broken.append(f"{target}: no such file")
+        elif anchor and linked.suffix == ".md" and anchor not in _anchors(linked):
+            broken.append(f"{target}: no such heading")
+    assert not broken, f"{page.relative_to(ROOT)}: " + "; ".join(broken)
+
+
+def test_the_link_check_finds_a_broken_link(tmp_path):
+    """Negative control: a heading the page lacks is not among its anchors."""
+    page = tmp_path / "p.md"
+    page.write_text("# Cost at the defaults\n## Same pixels (2026-12-22)\n")
+    assert _anchors(page) == {"cost-at-the-defaults", "same-pixels-2026-12-22"}
+    assert "what-else-the-review-found" not in _anchors(page)
