@@ -17,7 +17,8 @@
 #                                stack frame and spills of each kernel in OUT_DIR/cuda-$arch.log;
 #   OUT_DIR/kernel_$arch.fatbin  hipcc --genco --offload-arch=$LTAB_HIP_ARCH (default gfx1030),
 #                                plus -Rpass-analysis=kernel-resource-usage (OUT_DIR/hip-$arch.log);
-#   OUT_DIR/resource-usage.tsv   both, one line per kernel (scripts/upstream_gpu_usage.py).
+#   OUT_DIR/resource-usage.tsv   the compilers of this run, one line per kernel
+#                                (scripts/upstream_gpu_usage.py).
 # The kernels are built with the series' defaults, which is all a GPU build has: the extended
 # traversal (light_tree_sample<..., true> and the rest, behind KernelIntegrator's
 # light_tree_extended at run time) is a template instantiated in the same kernel, so it is
@@ -110,4 +111,4 @@ done
 
 python3 "$here/scripts/upstream_gpu_usage.py" tsv "${logs[@]}" > "$out/resource-usage.tsv" ||
   die "could not read the resource usage from ${logs[*]}"
-echo "$prog: OK: $(wc -l < "$out/resource-usage.tsv") kernels in $out/resource-usage.tsv"
+echo "$prog: OK: $(($(wc -l < "$out/resource-usage.tsv") - 1)) kernels in $out/resource-usage.tsv (a header line and one per kernel and compiler)"
