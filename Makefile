@@ -69,7 +69,7 @@ fidelity: build venv
 	LTAB_BUILD_DIR=$(BUILD_DIR) $(PY) scripts/fidelity.py blend_files/*.blend \
 	  --json results/fidelity/fidelity.json
 
-# The panel in a real Blender window (Debian trixie's blender in the cached root, 1.8 GB).
+# The panel in a real Blender window (Debian trixie's blender in the cached root, ~2 GB).
 screenshot: extension
 	scripts/screenshot.sh
 
