@@ -1,5 +1,5 @@
 # Light Tree A/B. `make demo` runs the main job, `make test` runs every test; each sets up what
-# it needs (Debian packages, base source, both Cycles builds, the Python venv), idempotently.
+# it needs (Debian packages, base source, the three Cycles builds: unpatched, patched, oracle, the Python venv), idempotently.
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
