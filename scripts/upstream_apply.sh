@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # Apply the upstream pull requests (upstream/*/) to a blender/cycles checkout, as commits.
 #
-#   scripts/upstream_apply.sh TREE
+#   scripts/upstream_apply.sh TREE [PR ...]
 #
 # TREE: a git checkout of blender/cycles whose HEAD is the commit pinned in upstream/BASE and
-# whose work tree is clean. Every folder upstream/*/ is one pull request; folders are applied in
-# name order (LC_ALL=C), and inside a folder the patches its `series` file lists (blank lines and
-# '#' comments skipped), or, without a `series` file, its *.patch files in name order. Each patch
-# is applied with `git am`, committed by the identity in PATCH_AUTHOR.
+# whose work tree is clean. Every folder upstream/*/ is one pull request. PR names the folders
+# to apply, by name or by the number it starts with (`02` for 02-light-tree-spread); without
+# one, every folder. Each pull request applies to BASE on its own: several on one tree stack
+# only where they touch no line another touches (a line beside another's is enough to fail, as
+# in src/test/CMakeLists.txt, where each adds its test file). Folders are applied in name order
+# (LC_ALL=C), and inside a folder the patches its `series` file lists (blank lines and '#'
+# comments skipped), or, without a `series` file, its *.patch files in name order (not those of
+# its blender/ folder, the same patches for blender/blender). Each patch is applied with
+# `git am`, committed by the identity in PATCH_AUTHOR.
 #
 # On any failure TREE is put back at the commit it had when the script started (git am --abort,
 # then a reset to that commit), so nothing is ever left half-applied; the error names the PR
@@ -20,8 +25,10 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 prog=upstream_apply
 die() { echo "$prog: $*" >&2; exit 1; }
 
-[ $# -eq 1 ] || die "usage: scripts/upstream_apply.sh TREE (one argument: a blender/cycles git checkout)"
+[ $# -ge 1 ] || die "usage: scripts/upstream_apply.sh TREE [PR ...] (TREE: a blender/cycles git checkout; PR: an upstream/ folder or its number)"
 tree=$1
+shift
+wanted=("$@")
 upstream_dir=${UPSTREAM_DIR:-$here/upstream}
 base_file=${UPSTREAM_BASE:-$upstream_dir/BASE}
 
@@ -74,9 +81,24 @@ dirty=$(git -C "$tree" status --porcelain --untracked-files=normal)
 
 # --- The patch list, checked completely before anything is applied. ---
 [ -d "$upstream_dir" ] || die "no upstream folder at $upstream_dir"
+mapfile -t folders < <(find "$upstream_dir" -mindepth 1 -maxdepth 1 -type d ! -name '.*' | LC_ALL=C sort)
+if [ ${#wanted[@]} -gt 0 ]; then
+  selected=()
+  for want in "${wanted[@]}"; do
+    match=()
+    for pr in "${folders[@]}"; do
+      name=$(basename "$pr")
+      if [ "$name" = "$want" ] || [ "${name%%-*}" = "$want" ]; then match+=("$pr"); fi
+    done
+    [ ${#match[@]} -eq 1 ] ||
+      die "PR '$want' names ${#match[@]} folders of $upstream_dir (one expected; there are: $(for pr in "${folders[@]}"; do basename "$pr"; done | tr '\n' ' '))"
+    printf '%s\n' "${selected[@]}" | grep -qxF "${match[0]}" || selected+=("${match[0]}")
+  done
+  mapfile -t folders < <(printf '%s\n' "${selected[@]}" | LC_ALL=C sort)
+fi
 patches=()   # absolute paths
 labels=()    # PR-folder/file, for messages
-while IFS= read -r pr; do
+for pr in "${folders[@]}"; do
   pr_name=$(basename "$pr")
   found=()
   if [ -f "$pr/series" ]; then
@@ -102,7 +124,7 @@ while IFS= read -r pr; do
     [ ${#found[@]} -gt 0 ] || die "$pr_name/ has neither a series file nor *.patch files (each upstream/*/ folder is one pull request)"
   fi
   for f in "${found[@]}"; do patches+=("$pr/$f"); labels+=("$pr_name/$f"); done
-done < <(find "$upstream_dir" -mindepth 1 -maxdepth 1 -type d ! -name '.*' | LC_ALL=C sort)
+done
 
 if [ ${#patches[@]} -eq 0 ]; then
   echo "$prog: no pull request folders in $upstream_dir; TREE stays at BASE ${base_commit:0:12}"

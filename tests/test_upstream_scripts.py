@@ -101,8 +101,8 @@ def add_failing_pr(setup, env) -> tuple[Path, str]:
     return bad, hunk
 
 
-def run_apply(setup, env, tree: Path | None = None, **extra: str):
-    return subprocess.run([str(APPLY), str(tree or setup["tree"])], capture_output=True,
+def run_apply(setup, env, tree: Path | None = None, prs: tuple[str, ...] = (), **extra: str):
+    return subprocess.run([str(APPLY), str(tree or setup["tree"]), *prs], capture_output=True,
                           text=True, timeout=120,
                           env=dict(env, UPSTREAM_DIR=str(setup["upstream"]), **extra))
 
@@ -157,6 +157,34 @@ def test_patches_apply_in_folder_then_series_order_committed_by_patch_author(set
     git(setup["tree"], "reset", "-q", "--hard", setup["base"], env=env)
     assert run_apply(setup, env).returncode == 0
     assert git(setup["tree"], "rev-parse", "HEAD", env=env) == head
+
+
+def test_named_pull_requests_apply_alone(setup, env):
+    """A PR named by its folder or its number applies on its own; another folder's failing patch
+    and its blender/ copies are not applied."""
+    add_failing_pr(setup, env)
+    copy = setup["upstream"] / "002-second" / "blender"
+    copy.mkdir()
+    (copy / "0001-second-a.patch").write_text("not a patch\n")
+    for prs in (("002",), ("002-second",), ("002", "002-second")):
+        proc = run_apply(setup, env, prs=prs)
+        assert proc.returncode == 0, proc.stderr
+        subjects = git(setup["tree"], "log", "--reverse", "--format=%s",
+                       f"{setup['base']}..HEAD", env=env).splitlines()
+        assert subjects == ["Cycles: second B", "Cycles: second A"], prs
+        git(setup["tree"], "reset", "-q", "--hard", setup["base"], env=env)
+    proc = run_apply(setup, env, prs=("001", "002"))
+    assert proc.returncode == 0, proc.stderr
+    assert "applied 3 commit(s)" in proc.stdout
+
+
+@pytest.mark.parametrize("name, count", [("004", 0), ("00", 0), ("second", 0)])
+def test_unknown_pull_request_is_one_clear_error(setup, env, name, count):
+    proc = run_apply(setup, env, prs=(name,))
+    assert proc.returncode == 1
+    assert f"PR '{name}' names {count} folders" in proc.stderr
+    assert "001-first" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    assert_untouched(setup, env)
 
 
 def test_refuses_a_tree_off_base_or_dirty(setup, env):
