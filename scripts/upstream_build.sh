@@ -34,6 +34,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 prog=upstream_build
 exec 3>&1 1>&2   # stdout is for the binary path only
 die() { echo "$prog: $*" >&2; exit 1; }
+# shellcheck source=upstream_root.sh
+. "$here/scripts/upstream_root.sh"
 
 [ $# -ge 1 ] && [ $# -le 2 ] || die "usage: scripts/upstream_build.sh TREE [BUILD_DIR]"
 [ -d "$1" ] || die "TREE '$1' is not a directory (expected a blender/cycles checkout)"
@@ -98,39 +100,8 @@ if [ "$env_kind" = host ]; then
   fi
   ocio_ok "" || die "the host's OpenColorIO is $(ocio_version "" | tr ' ' . || true), main needs >= 2.2 (unset LTAB_UPSTREAM_ENV to build in a sid root)"
 else
-  [ "$(id -u)" -eq 0 ] || die "building in the sid root needs root (debootstrap, chroot, mount namespaces)"
   sysroot=${LTAB_UPSTREAM_ROOT:-$cache/sid-build-root}
-  mkdir -p "$(dirname "$sysroot")"
-  # One maker at a time: a second caller waits, then finds the root made.
-  exec 9>"$sysroot.lock"
-  flock 9
-  if [ ! -x "$sysroot/usr/bin/apt-get" ]; then
-    command -v debootstrap >/dev/null ||
-      { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends debootstrap; }
-    mirror=$("$here/scripts/debian_mirror.sh")
-    echo "$prog: debootstrap --variant=minbase sid $sysroot ($mirror)"
-    # Into a side folder first: an interrupted debootstrap never looks like a finished root.
-    rm -rf "$sysroot.partial"
-    debootstrap --variant=minbase sid "$sysroot.partial" "$mirror" > "$sysroot.debootstrap.log" 2>&1 ||
-      die "debootstrap failed (log: $sysroot.partial/debootstrap/debootstrap.log)"
-    mv "$sysroot.partial" "$sysroot"
-  fi
-  want=$(printf '%s\n' "${pkgs[@]}" | sort)
-  if [ "$(cat "$sysroot/.ltab-packages" 2>/dev/null)" != "$want" ]; then
-    echo "$prog: installing ${pkgs[*]} into $sysroot"
-    cp /etc/resolv.conf "$sysroot/etc/resolv.conf"
-    # apt inside the root wants /proc; a private mount namespace keeps the mount off the host.
-    # Check-Valid-Until=false: sid's Release file is valid for a week only, and the mirror here
-    # may serve an older snapshot of it (apt then refuses it as expired).
-    unshare -m --propagation private /bin/bash -c '
-      set -e; r=$1; shift
-      mount -t proc proc "$r/proc"
-      chroot "$r" apt-get -o Acquire::Check-Valid-Until=false update -q
-      DEBIAN_FRONTEND=noninteractive chroot "$r" apt-get install -y -q --no-install-recommends "$@"
-      chroot "$r" apt-get clean
-    ' _ "$sysroot" "${pkgs[@]}" || die "apt-get install in $sysroot failed"
-    printf '%s' "$want" > "$sysroot/.ltab-packages"
-  fi
+  root_make "$sysroot" sid main "${pkgs[@]}"
   ocio_ok "$sysroot" || die "the root's OpenColorIO is $(ocio_version "$sysroot" | tr ' ' . || true), main needs >= 2.2"
 fi
 
@@ -148,15 +119,7 @@ run() {
   local binds=("$tree")
   case $build/ in "$tree"/*) ;; *) binds+=("$build") ;; esac
   binds+=("$CCACHE_DIR")
-  unshare -m --propagation private /bin/bash -c '
-    set -e; r=$1; shift
-    mount -t proc proc "$r/proc"
-    mount -t tmpfs -o mode=1777 tmpfs "$r/tmp"
-    mount -t tmpfs -o mode=1777 tmpfs "$r/dev/shm"
-    while [ "$1" != -- ]; do mkdir -p "$r$1"; mount --bind "$1" "$r$1"; shift; done
-    shift
-    exec chroot "$r" /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin HOME=/tmp LANG=C.UTF-8 "$@"
-  ' _ "$sysroot" "${binds[@]}" -- "${pass[@]}" "$@"
+  root_run "$sysroot" "${binds[@]}" -- "${pass[@]}" "$@"
 }
 
 # --- CMake helpers, generated into BUILD_DIR (written only when their text changes, so that an
