@@ -1,8 +1,11 @@
-"""The shape of both patch series, checked offline (issue 13): one author for every patch, the
-upstream pull requests' titles and messages in Blender's style and naming nothing of this
-project, and their C++ formatted as upstream formats it (clang-format with the project's
-.clang-format, which restates upstream's settings). The applied tree itself is checked in a
-session with the fetched tree: `git clang-format --diff BASE` (docs/upstream.md)."""
+"""The shape of both patch series, checked offline (issues 13 and 23): one author for every
+patch, the upstream pull requests' titles and messages in Blender's style (`Cycles: ` or
+`Fix: Cycles: `, bodies of 5 to 20 lines) naming nothing of this project, no `noinline` added
+against upstream's inlining tuning, their C++ formatted as upstream formats it (clang-format with
+the project's .clang-format, which restates upstream's settings), and each PR folder's README
+saying how to apply it to blender/blender beside the scenes/ its numbers came from. The applied
+tree itself is checked in a session with the fetched tree: `git clang-format --diff BASE`
+(docs/upstream.md)."""
 from __future__ import annotations
 
 import re
@@ -26,7 +29,13 @@ AUTHOR = next(l for l in (REPO / "PATCH_AUTHOR").read_text().splitlines()
 PROJECT_WORDS = re.compile(r"bench_\w+|\w+\.py\b|blend_files|\.blend\b|Figure[- ]?1|figure1|"
                            r"stress matrix|Light Tree A/B|light-tree-ab|ltab|cycles_patch|"
                            r"4\.3\.2 series|issue #?\d+", re.I)
+# Names of this project's own tools and series that a PR's README must not carry either (it may
+# name .blend and .py files: the scenes it ships, Blender's render_report.py).
+README_PROJECT_WORDS = re.compile(r"Light Tree A/B|light-tree-ab|ltab|cycles_patch|blend_files|"
+                                  r"bench_\w+|upstream_\w+\.(py|sh)|scripts/|4\.3\.2 series|"
+                                  r"issue #?\d+", re.I)
 CPP = (".cpp", ".h", ".hpp", ".cc")
+PR_DIRS = sorted(p for p in (REPO / "upstream").iterdir() if p.is_dir())
 
 
 @dataclass
@@ -79,13 +88,71 @@ def test_every_patch_of_both_series_has_the_one_author(path):
 
 @pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
 def test_upstream_title_is_an_imperative_cycles_title(path):
+    """`Cycles: ` and an imperative verb, or `Fix: Cycles: ` and what was broken (Blender's fix
+    titles describe the bug: "Fix: Cycles: Build failure when ...")."""
     subject = parse(path).subject
-    assert subject.startswith("Cycles: "), subject
+    assert subject.startswith(("Cycles: ", "Fix: Cycles: ")), subject
     assert len(subject) <= 80, f"{len(subject)} characters: {subject}"
+    if subject.startswith("Fix: "):
+        return
     # The verb after the last "Area: " prefix: imperative, not "Adds", "Added", "Adding".
     verb = re.split(r": ", subject)[-1].split()[0]
     assert not re.search(r"(ed|ing)$", verb) and not re.fullmatch(r"[A-Za-z]+[^s]s", verb), \
         f"'{verb}' is not an imperative verb: {subject}"
+
+
+def body_lines(p: Patch) -> list[str]:
+    """The message below the title, without the blank lines around it."""
+    lines = list(p.body)
+    while lines and not lines[0].strip():
+        lines.pop(0)
+    while lines and not lines[-1].strip():
+        lines.pop()
+    return lines
+
+
+@pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
+def test_upstream_message_is_5_to_20_lines(path):
+    """What and why, the formula, the numbers; the long story goes in the PR's README."""
+    n = len(body_lines(parse(path)))
+    assert 5 <= n <= 20, f"the message body has {n} lines"
+
+
+@pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
+def test_upstream_code_adds_no_noinline(path):
+    """abf3c61d0 tuned the kernel's inlining (it removed `noinline` from light_tree_sample())."""
+    added = [l for f in parse(path).files for h in f.hunks for l in h if l.startswith("+")]
+    assert not [l for l in added if "noinline" in l]
+
+
+def test_no_disk_share_of_one_ninetieth():
+    """The disk's share of a 2.2 m square light of 5 degree spread 3 m away is pi r^2 / (3 A),
+    1/269; 1/90 was pi r^2 / A."""
+    for f in sorted((REPO / "upstream").rglob("*")):
+        if f.is_file() and f.suffix in (".patch", ".md"):
+            assert "1/90" not in f.read_text(errors="replace"), f
+
+
+def test_the_sky_fix_names_where_the_check_was_lost():
+    """The sky type check was dropped in 0304df60d, when only the two scattering models existed;
+    10d4bb7ce brought Preetham and Hosek / Wilkie back without it."""
+    [path] = sorted((REPO / "upstream").glob("*sky*/0*.patch"))
+    p = parse(path)
+    assert p.subject.startswith("Fix: Cycles: ")
+    assert "10d4bb7ce" in "\n".join(p.body)
+
+
+@pytest.mark.parametrize("pr", PR_DIRS, ids=lambda p: p.name)
+def test_readme_says_how_to_apply_to_blender_and_ships_its_scenes(pr):
+    text = (pr / "README.md").read_text()
+    assert "blender/blender" in text and "git am" in text and "intern/cycles" in text
+    assert "blender/" in text and (pr / "blender").is_dir()
+    found = README_PROJECT_WORDS.search(text)
+    assert not found, f"'{found.group(0)}' in {pr.name}/README.md"
+    scenes = sorted(p.name for p in (pr / "scenes").iterdir()) if (pr / "scenes").is_dir() else []
+    assert scenes, f"{pr.name}/scenes/ is missing or empty"
+    missing = [s for s in scenes if s not in text]
+    assert not missing, f"{pr.name}/README.md does not name {missing}"
 
 
 @pytest.mark.parametrize("path", UPSTREAM, ids=lambda p: p.parent.name + "/" + p.name[:30])
