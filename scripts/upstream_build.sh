@@ -28,7 +28,10 @@
 # LTAB_UPSTREAM_ENV=host|root (override the choice above), CMAKE_ARGS (extra CMake flags, split
 # at spaces, after ours so that they win), LTAB_SKIP_DEPS=1 (host: do not apt-get), LTAB_CACHE
 # (default ~/.cache/light-tree-ab; ccache in $LTAB_CACHE/ccache-upstream), GTEST_TIMEOUT
-# (seconds per test executable, default 900), GTEST_FILTER (GoogleTest's own), DEBIAN_MIRROR.
+# (seconds per test executable, default 900), GTEST_FILTER (GoogleTest's own), DEBIAN_MIRROR,
+# LTAB_UPSTREAM_GPU=1: also compile TREE's CUDA and HIP kernels without a GPU, with their
+# resource usage, into BUILD_DIR/ltab-gpu (scripts/upstream_gpu.sh; LTAB_GPU, LTAB_CUDA_ARCH,
+# LTAB_HIP_ARCH are its settings); a kernel that does not compile fails the build.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 prog=upstream_build
@@ -370,11 +373,18 @@ elif git -C "$tree" cat-file -e "$base_commit^{commit}" 2> /dev/null; then
   fi
 fi
 
+# --- The GPU kernels, compiled only (no GPU here). ---
+gpu_note=''
+if [ "${LTAB_UPSTREAM_GPU:-0}" = 1 ]; then
+  "$here/scripts/upstream_gpu.sh" "$tree" "$build/ltab-gpu" || die "the GPU kernels did not compile (scripts/upstream_gpu.sh)"
+  gpu_note="; CUDA and HIP kernels compiled ($build/ltab-gpu/resource-usage.tsv)"
+fi
+
 total=${#targets[@]}
 [ -z "$style_failed" ] || die "$style_failed (.clang-format: upstream's settings)"
 if [ ${#failed[@]} -gt 0 ] || [ ${#build_failed[@]} -gt 0 ]; then
   all_failed=("${failed[@]}" "${build_failed[@]}")
   die "${#all_failed[@]} of $total GoogleTest executables failed: ${all_failed[*]}"
 fi
-echo "$prog: OK: $out; $passed of $total GoogleTest executables pass"
+echo "$prog: OK: $out; $passed of $total GoogleTest executables pass$gpu_note"
 echo "$out" >&3
