@@ -20,6 +20,11 @@
 # The main CMake's own HIP check wants HIP >= 6.0 (src/cmake/external_libs.cmake), so it is not
 # used: this is the command it would run, on 5.7.1. Exit 1 if either compiler fails (its log's
 # last lines are printed). LTAB_GPU=cuda or hip compiles only that one.
+#
+# The kernels include only src/kernel/ and src/util/ (as `nvcc -M` lists them). A TREE whose
+# two folders are committed and equal, by their git tree ids, to those of an earlier compile
+# reuses that compile's logs ($LTAB_CACHE/gpu-kernels/, default ~/.cache/light-tree-ab/): the
+# compilers would get the same sources. LTAB_GPU_REUSE=0 compiles anyway.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 prog=upstream_gpu
@@ -66,10 +71,23 @@ compile() {  # compile NAME LOG CMD...: CMD in the root, its output in LOG
   echo "$prog: $name took $((SECONDS - start)) s"
 }
 
+# The sources' key: the git tree ids of src/kernel and src/util, if both are committed as they are.
+key=''
+if [ -z "$(git -C "$tree" status --porcelain -- src/kernel src/util 2>/dev/null)" ]; then
+  key=$(git -C "$tree" rev-parse HEAD:src/kernel HEAD:src/util 2>/dev/null | cut -c1-12 | paste -sd- || true)
+fi
+reuse=$cache/gpu-kernels
+
 # The flags of CYCLES_CUDA_KERNEL_ADD and cuda_add_common_flags() (CUDA_NVCC_FLAGS empty, no
 # CUDA_HOST_COMPILER), and of CYCLES_HIP_KERNEL_ADD (HIP_HIPCC_FLAGS empty, not WIN32).
 src=$tree/src/kernel/device
 for kind in "${which[@]}"; do
+  case $kind in cuda) log=cuda-$cuda_arch.log ;; hip) log=hip-$hip_arch.log ;; esac
+  if [ -n "$key" ] && [ "${LTAB_GPU_REUSE:-1}" = 1 ] && [ -s "$reuse/$key/$log" ]; then
+    cp "$reuse/$key/$log" "$out/$log"
+    echo "$prog: $log: src/kernel and src/util are those of an earlier compile ($key): its log reused"
+    continue
+  fi
   case $kind in
     cuda)
       compile "nvcc -arch=$cuda_arch" "$out/cuda-$cuda_arch.log" \
@@ -85,6 +103,10 @@ for kind in "${which[@]}"; do
         -Wno-parentheses-equality -Wno-unused-value -ffast-math -std=c++17 \
         -o "$out/kernel_$hip_arch.fatbin" -Rpass-analysis=kernel-resource-usage ;;
   esac
+  if [ -n "$key" ]; then
+    mkdir -p "$reuse/$key"
+    cp "$out/$log" "$reuse/$key/$log"
+  fi
 done
 
 logs=()

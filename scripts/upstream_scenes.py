@@ -6,13 +6,13 @@ reachable from this machine), so these are scenes of the same kind, named after 
 copies:
 
 - light_spread: a row of five 0.6 m square area lights 1.6 m above a floor in front of a wall,
-  aimed straight down, of spread 1, 10, 30, 60 and 180 degrees and equal power, and a dim
+  aimed straight down, of spread 1, 10, 30, 60 and 180 degrees and equal strength, and a dim
   uniform world;
 - ellipse_light_spread: four round and elliptic area lights of spread 5 to 90 degrees, two
   aimed at the floor and two at the wall, among three boxes, and a dim uniform world;
 - multiple_area_lights: a 4 x 3 grid of area lights 2.2 m above a floor with six boxes:
   squares, rectangles and disks of 0.3 to 1.2 m, spreads from 5 to 180 degrees, strengths
-  10 to 60 W; no world light.
+  5 to 30; no world light.
 
     python scripts/upstream_scenes.py OUT_DIR [--width 960] [--height 540]
 
@@ -138,7 +138,7 @@ def light_spread(width: int, height: int) -> str:
     s.room()
     for i, spread in enumerate((1.0, 10.0, 30.0, 60.0, 180.0)):
         x = -3.2 + 1.6 * i
-        s.area_light([x, 0.5, 1.6], [x, 0.5, 0.0], 20.0, 0.6, 0.6, spread)
+        s.area_light([x, 0.5, 1.6], [x, 0.5, 0.0], 6.0, 0.6, 0.6, spread)
     s.world(0.05)
     return s.text()
 
@@ -151,10 +151,10 @@ def ellipse_light_spread(width: int, height: int) -> str:
     s.box("box", [-2.6, -0.5, 0.0], [-1.8, 0.3, 0.8])
     s.box("box", [0.4, 0.6, 0.0], [1.2, 1.4, 1.4])
     s.box("box", [2.2, -1.2, 0.0], [2.8, -0.6, 0.5])
-    s.area_light([-2.0, -1.0, 2.5], [-1.5, -0.2, 0.0], 40.0, 0.5, 0.5, 5.0, ellipse=True)
-    s.area_light([0.0, -1.5, 2.8], [0.2, -0.4, 0.0], 40.0, 1.2, 0.4, 20.0, ellipse=True)
-    s.area_light([1.5, -2.0, 2.5], [2.0, 3.0, 1.5], 60.0, 0.8, 0.8, 45.0, ellipse=True)
-    s.area_light([-1.0, -2.0, 2.2], [-1.5, 3.0, 1.0], 60.0, 0.3, 0.3, 90.0, ellipse=True)
+    s.area_light([-2.0, -1.0, 2.5], [-1.5, -0.2, 0.0], 12.0, 0.5, 0.5, 5.0, ellipse=True)
+    s.area_light([0.0, -1.5, 2.8], [0.2, -0.4, 0.0], 12.0, 1.2, 0.4, 20.0, ellipse=True)
+    s.area_light([1.5, -2.0, 2.5], [2.0, 3.0, 1.5], 20.0, 0.8, 0.8, 45.0, ellipse=True)
+    s.area_light([-1.0, -2.0, 2.2], [-1.5, 3.0, 1.0], 20.0, 0.3, 0.3, 90.0, ellipse=True)
     s.world(0.05)
     return s.text()
 
@@ -174,7 +174,7 @@ def multiple_area_lights(width: int, height: int) -> str:
         x = -3.3 + 2.2 * (k % 4)
         y = -2.0 + 2.0 * (k // 4)
         size_u, size_v, ellipse = shapes[k % len(shapes)]
-        power = (10.0, 25.0, 40.0, 60.0)[(k * 3) % 4]
+        power = (5.0, 12.0, 20.0, 30.0)[(k * 3) % 4]
         s.area_light([x, y, 2.2], [x + 0.3 * ((k % 3) - 1), y + 0.2, 0.0], power, size_u, size_v,
                      spread, ellipse)
     return s.text()

@@ -4,8 +4,8 @@ pull requests of upstream/, the renders issue 13 asks of `upstream_build.sh`'s b
 
     python scripts/upstream_suite.py --base BASE_CYCLES --pr PR_CYCLES [--scenes a.blend,...]
         [--changes KIND,...] [--names BASE,PR] [--map-resolution N] [--seeds 4]
-        [--samples 16] [--reference-samples 1024] [--width 160] [--height 128] [--threads 1]
-        [--save-scenes DIR] [--out DIR]
+        [--samples 16] [--reference-samples 1024] [--render-test-samples N] [--width 160]
+        [--height 128] [--threads 1] [--save-scenes DIR] [--out DIR]
 
 BASE_CYCLES / PR_CYCLES: what `scripts/upstream_build.sh` printed for a checkout at
 upstream/BASE and for one with `scripts/upstream_apply.sh` applied (or for two checkouts a pull
@@ -21,15 +21,18 @@ clamping off, on --threads render threads, seed by seed in alternating order:
 - a scene with one of them is measured where seed 1 renders differently (else it is reported
   bit-identical as above, but not required to be): the PRs' equal-time efficiency against the
   base, 1 / (relMSE × render time), paired over seeds, relMSE against a reference of the base
-  at --reference-samples (all threads).
+  at --reference-samples (all threads). With --reference-samples 0 there is no reference: the
+  relMSE comes from pairs of seeds (pair_runs()), paired over the pairs, which costs no
+  reference render at a large size.
   The render time is Cycles' own: the "Rendered N samples in T seconds" of its render
   scheduler's report, which the standalone prints with --log-level info (scene load and
   image writing not included).
   For such a scene it also writes <scene>-equal-time.png: seed 1 of the base at --samples beside
   seed 1 of the PRs at the samples of the same render time (the mean times of the runs), with
   their relMSE maps, and counts the pixels Cycles' render tests would call changed between the
-  two builds at the same seed and samples (`compare.render_test_fraction()`: sRGB differing by
-  more than 0.016; `render_report.py` fails a test above 1 %).
+  two builds at the same seed and samples (--render-test-samples, default --samples;
+  `compare.render_test_fraction()`: sRGB differing by more than 0.016; `render_report.py` fails
+  a test above 1 %).
 With --save-scenes DIR, the main-syntax XML of each scene as it was rendered goes to
 DIR/<scene>.xml, and the .blend it was exported from, if any, beside it.
 It prints and writes table.md / table.csv (results/upstream_suite/<UTC date>/ by default).
@@ -51,7 +54,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from light_tree_ab import compare, figures, runner, variants  # noqa: E402
 from light_tree_ab.export.xml_writer import write_text_atomic  # noqa: E402
 from benchmark import BenchError, parser  # noqa: E402
-from benchmark.paired import Line, MODES, check_scenes, kept_exr, run_lines  # noqa: E402
+from benchmark.paired import Line, MODES, Runs, check_scenes, kept_exr, run_lines  # noqa: E402
 from benchmark import suite  # noqa: E402
 from benchmark.tables import write_csv  # noqa: E402
 import upstream_xml  # noqa: E402
@@ -80,6 +83,40 @@ def logging_binary(binary: Path, folder: Path, label: str) -> Path:
     write_text_atomic(path, f'#!/bin/sh\nexec "{binary.resolve()}" --log-level info "$@"\n')
     path.chmod(0o755)
     return path
+
+
+def pair_runs(xml: Path, scene: str, lines: dict[str, Line], seeds: int, samples: int,
+              out: Path, threads: int) -> tuple[dict[str, Runs], np.ndarray]:
+    """Each line's relMSE without a reference, from pairs of its seeds. Both lines are unbiased
+    estimates of the same image, so for seeds a and b of one line (a - b)^2 / 2 is an unbiased
+    estimate of a render's variance, its squared error, at each pixel; over the pixels, relMSE
+    = mean((a - b)^2 / 2 / (m^2 + 0.01)), m the mean of all renders of both lines. Seeds 1..
+    `seeds` are rendered in alternating order as run_lines() does (seed 1's EXRs kept); pair k is
+    seeds 2k-1 and 2k, its time their mean render time. Returns the runs, one entry a pair, and
+    m."""
+    images: dict[str, list[np.ndarray]] = {name: [] for name in lines}
+    times: dict[str, list[float]] = {name: [] for name in lines}
+    for seed in range(seeds):
+        for name in (list(lines) if seed % 2 == 0 else list(lines)[::-1]):
+            exr = kept_exr(out, scene, "full", name, seed)
+            res = runner.render(runner.RenderJob(xml, exr, samples, seed + 1,
+                                                 binary=lines[name].binary, threads=threads,
+                                                 extra_integrator=MODES["full"]))
+            images[name].append(compare.read_rgb(exr).astype(np.float64))
+            times[name].append(render_time(res))
+            if seed:
+                exr.unlink()
+    mean = np.mean([img for imgs in images.values() for img in imgs], axis=0)
+    denominator = mean ** 2 + compare.RELMSE_EPSILON
+    runs = {}
+    for name in lines:
+        r = Runs(first=images[name][0].astype(np.float32))
+        for k in range(seeds // 2):
+            a, b = images[name][2 * k], images[name][2 * k + 1]
+            r.errors.append(float(np.mean((a - b) ** 2 / 2.0 / denominator)))
+            r.times.append(0.5 * (times[name][2 * k] + times[name][2 * k + 1]))
+        runs[name] = r
+    return runs, mean.astype(np.float32)
 
 
 def main_xml_kinds(text: str) -> frozenset:
@@ -172,7 +209,10 @@ def main(argv: list[str]) -> int:
                          "Blender's default 1024); default: the scene's own")
     ap.add_argument("--seeds", type=int, default=4)
     ap.add_argument("--samples", type=int, default=16)
-    ap.add_argument("--reference-samples", type=int, default=1024)
+    ap.add_argument("--reference-samples", type=int, default=1024,
+                    help="0: no reference, the error from pairs of seeds (pair_runs())")
+    ap.add_argument("--render-test-samples", type=int, default=0,
+                    help="the samples of the render-test measure (default: --samples)")
     ap.add_argument("--width", type=int, default=160)
     ap.add_argument("--height", type=int, default=128)
     ap.add_argument("--threads", type=int, default=1, help="render threads (0: all cores)")
@@ -181,7 +221,10 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args(argv)
     tokens = args.scenes.split(",")
-    check_scenes(tokens)
+    check_scenes([t for t in tokens if not t.endswith(".xml")])
+    missing = [t for t in tokens if t.endswith(".xml") and not Path(t).is_file()]
+    if missing:
+        raise BenchError(f"--scenes: no such scene file: {missing[0]}")
     changes = frozenset(args.changes.split(","))
     unknown = sorted(changes - set(variants.ALL_KINDS))
     if unknown:
@@ -198,6 +241,11 @@ def main(argv: list[str]) -> int:
         raise BenchError("--seeds must be at least 2 (confidence intervals)")
     if args.threads < 0:
         raise BenchError(f"--threads must be 0 (all cores) or more, not {args.threads}")
+    if args.reference_samples == 0 and args.seeds % 2:
+        raise BenchError(f"--reference-samples 0 pairs the seeds: --seeds must be even, not "
+                         f"{args.seeds}")
+    if args.reference_samples < 0 or args.render_test_samples < 0:
+        raise BenchError("--reference-samples and --render-test-samples must not be negative")
     base, pr = runner.check_binary(args.base), runner.check_binary(args.pr)
     out = args.out or (runner.REPO_ROOT / "results" / "upstream_suite" /
                        datetime.now(timezone.utc).strftime("%Y-%m-%d"))
@@ -215,8 +263,6 @@ def main(argv: list[str]) -> int:
     for token in tokens:
         if token.endswith(".xml"):
             source = Path(token)
-            if not source.is_file():
-                raise BenchError(f"--scenes: no such scene file: {token}")
             text = _with_size(source.read_text(), args.width, args.height)
             sc = suite.Scene(source.name, source, main_xml_kinds(text),
                              size=(args.width, args.height))
@@ -240,19 +286,33 @@ def main(argv: list[str]) -> int:
         kinds_text = ", ".join(changed_kinds) or "none"
         if changed_kinds and not _identical(xml, sc.name, 1, lines, args.samples, out,
                                             args.threads):
-            ref_path = out / f"{sc.name}-reference.exr"
-            runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
-                                           binary=base, extra_integrator=MODES["full"]))
-            ref = compare.read_rgb(ref_path)
-            runs = run_lines(xml, sc.name, "full", lines, ref,
-                             args.seeds, args.samples, out, threads=args.threads,
-                             clock=render_time)
+            if args.reference_samples:
+                ref_path = out / f"{sc.name}-reference.exr"
+                runner.render(runner.RenderJob(xml, ref_path, args.reference_samples, 7919,
+                                               binary=base, extra_integrator=MODES["full"]))
+                ref = compare.read_rgb(ref_path)
+                runs = run_lines(xml, sc.name, "full", lines, ref,
+                                 args.seeds, args.samples, out, threads=args.threads,
+                                 clock=render_time)
+            else:
+                runs, ref = pair_runs(xml, sc.name, lines, args.seeds, args.samples, out,
+                                      args.threads)
             eff = {k: r.efficiencies() for k, r in runs.items()}
             ratio = compare.paired_ratio_ci(eff[pr_name], eff[base_name])
             rel = {k: compare.mean_ci(r.errors) for k, r in runs.items()}
             t = {k: sum(r.times) / len(r.times) for k, r in runs.items()}
             seed1 = {k: compare.read_rgb(kept_exr(out, sc.name, "full", k)) for k in lines}
-            changed = compare.render_test_fraction(seed1[base_name], seed1[pr_name])
+            if args.render_test_samples:
+                seed1_rt = {}
+                for k, line in lines.items():
+                    exr = out / f"{sc.name}-render-test-{_file_label(k)}.exr"
+                    runner.render(runner.RenderJob(xml, exr, args.render_test_samples, 1,
+                                                   binary=line.binary, threads=args.threads,
+                                                   extra_integrator=MODES["full"]))
+                    seed1_rt[k] = compare.read_rgb(exr)
+                changed = compare.render_test_fraction(seed1_rt[base_name], seed1_rt[pr_name])
+            else:
+                changed = compare.render_test_fraction(seed1[base_name], seed1[pr_name])
             pr_samples, png = _equal_time_picture(xml, sc.name, lines, ref, seed1[base_name],
                                                   args.samples, t, out, args.threads)
             row.update(relmse_main=rel[base_name][0], relmse_pr=rel[pr_name][0],
@@ -276,10 +336,15 @@ def main(argv: list[str]) -> int:
         md.append("| " + " | ".join([sc.name, *text]) + " |")
         print(md[-1], flush=True)
     threads = "all cores" if args.threads == 0 else f"{args.threads} render thread(s)"
+    error = (f"relMSE against {args.reference_samples} spp of {base_name}; ± is a 95 % interval "
+             f"over seeds (paired for the ratio)" if args.reference_samples else
+             f"relMSE from the {args.seeds // 2} pairs of seeds (pair_runs(): no reference); ± "
+             f"is a 95 % interval over the pairs (paired for the ratio)")
+    rt = args.render_test_samples or args.samples
     header = (f"{args.seeds} seeds, {args.samples} spp, {args.width}x{args.height} (a .blend: "
               f"the largest part of its resolution that fits), full paths, clamping off, "
-              f"{threads}, Cycles' render time; reference {args.reference_samples} spp of "
-              f"{base_name}; ± is a 95 % interval over seeds (paired for the ratio).\n\n")
+              f"{threads}, Cycles' render time; {error}; render-test pixels at seed 1, {rt} "
+              f"spp.\n\n")
     write_text_atomic(out / "table.md", header + "\n".join(md) + "\n")
     write_csv(out / "table.csv", rows, fields=["scene", "kinds_changed", "identical", "seeds",
                                                "relmse_main", "relmse_pr", "time_main",
