@@ -11,8 +11,9 @@
 # in src/test/CMakeLists.txt, where each adds its test file). Folders are applied in name order
 # (LC_ALL=C), and inside a folder the patches its `series` file lists (blank lines and '#'
 # comments skipped), or, without a `series` file, its *.patch files in name order (not those of
-# its blender/ folder, the same patches for blender/blender). Each patch is applied with
-# `git am`, committed by the identity in PATCH_AUTHOR.
+# its blender/ folder, the same patches for blender/blender). A folder with a `needs` file (one
+# folder name a line) is a pull request that builds on others: naming it applies those first.
+# Each patch is applied with `git am`, committed by the identity in PATCH_AUTHOR.
 #
 # On any failure TREE is put back at the commit it had when the script started (git am --abort,
 # then a reset to that commit), so nothing is ever left half-applied; the error names the PR
@@ -93,6 +94,15 @@ if [ ${#wanted[@]} -gt 0 ]; then
     [ ${#match[@]} -eq 1 ] ||
       die "PR '$want' names ${#match[@]} folders of $upstream_dir (one expected; there are: $(for pr in "${folders[@]}"; do basename "$pr"; done | tr '\n' ' '))"
     printf '%s\n' "${selected[@]}" | grep -qxF "${match[0]}" || selected+=("${match[0]}")
+    if [ -f "${match[0]}/needs" ]; then
+      while IFS= read -r need || [ -n "$need" ]; do
+        need=${need%%#*}; need=${need//[[:space:]]/}
+        [ -n "$need" ] || continue
+        [ -d "$upstream_dir/$need" ] ||
+          die "$(basename "${match[0]}")/needs names '$need', which is not a folder of $upstream_dir"
+        printf '%s\n' "${selected[@]}" | grep -qxF "$upstream_dir/$need" || selected+=("$upstream_dir/$need")
+      done < "${match[0]}/needs"
+    fi
   done
   mapfile -t folders < <(printf '%s\n' "${selected[@]}" | LC_ALL=C sort)
 fi

@@ -178,6 +178,24 @@ def test_named_pull_requests_apply_alone(setup, env):
     assert "applied 3 commit(s)" in proc.stdout
 
 
+def test_a_pull_request_that_needs_another_applies_it_first(setup, env):
+    """003-third builds on 001-first (its `needs` file): naming 003 applies 001, then 003."""
+    third = setup["upstream"] / "003-third"
+    make_patch(setup["work"], third, "Cycles: third", {"b.txt": ["changed 1"] + LINES[1:]}, env)
+    (third / "needs").write_text("# the first\n001-first\n")
+    proc = run_apply(setup, env, prs=("003",))
+    assert proc.returncode == 0, proc.stderr
+    subjects = git(setup["tree"], "log", "--reverse", "--format=%s", f"{setup['base']}..HEAD",
+                   env=env).splitlines()
+    assert subjects == ["Cycles: first", "Cycles: third"]
+    git(setup["tree"], "reset", "-q", "--hard", setup["base"], env=env)
+    (third / "needs").write_text("009-none\n")
+    proc = run_apply(setup, env, prs=("003",))
+    assert proc.returncode == 1
+    assert "003-third/needs names '009-none', which is not a folder" in proc.stderr
+    assert_untouched(setup, env)
+
+
 @pytest.mark.parametrize("name, count", [("004", 0), ("00", 0), ("second", 0)])
 def test_unknown_pull_request_is_one_clear_error(setup, env, name, count):
     proc = run_apply(setup, env, prs=(name,))
