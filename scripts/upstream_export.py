@@ -150,6 +150,9 @@ def export(tree: Path, revs: str, pr_dir: Path) -> list[str]:
 
 
 def main(argv: list[str]) -> int:
+    if argv in (["-h"], ["--help"]):
+        print(__doc__.strip())
+        return 0
     if argv[:1] == ["export"] and len(argv) == 4:
         tree, revs, pr_dir = Path(argv[1]), argv[2], Path(argv[3])
         written = export(tree, revs, pr_dir)

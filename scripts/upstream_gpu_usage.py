@@ -167,6 +167,9 @@ def table(before: dict, after: dict, names: list[str]) -> list[str]:
 
 
 def main(argv: list[str]) -> int:
+    if argv in (["-h"], ["--help"]):
+        print(__doc__.strip())
+        return 0
     if argv[:1] == ["tsv"] and len(argv) > 1:
         print("\t".join(FIELDS))
         for log in argv[1:]:
