@@ -44,42 +44,14 @@ kernel_dir=$tree/intern/cycles/kernel
 out_arg=${2:-$here/build/gpu/$(basename "$tree")}
 mkdir -p "$out_arg"
 out=$(cd "$out_arg" && pwd -P)
-cuda_arch=${LTAB_CUDA_ARCH:-sm_86}
-hip_arch=${LTAB_HIP_ARCH:-gfx1030}
-[[ $cuda_arch =~ ^sm_[0-9]+$ ]] || die "LTAB_CUDA_ARCH must be sm_NN, not '$cuda_arch'"
-[[ $hip_arch =~ ^gfx[0-9a-f]+$ ]] || die "LTAB_HIP_ARCH must be gfxNNNN, not '$hip_arch'"
-case ${LTAB_GPU:-cuda,hip} in
-  cuda) which=(cuda) ;;
-  hip) which=(hip) ;;
-  cuda,hip|hip,cuda) which=(cuda hip) ;;
-  *) die "LTAB_GPU must be cuda, hip or unset (both), not '$LTAB_GPU'" ;;
-esac
 read -ra defines <<<"${LTAB_GPU_DEFINES:-}"
 for d in "${defines[@]}"; do
   [[ $d == -D || $d =~ ^(-D)?[A-Z_][A-Z0-9_]*(=[A-Za-z0-9_]*)?$ ]] ||
     die "LTAB_GPU_DEFINES takes -D NAME[=VALUE] flags only, not '$d'"
 done
 
-cache=${LTAB_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/light-tree-ab}
-root=${LTAB_GPU_ROOT:-$cache/gpu-root}
-root_make "$root" trixie main,contrib,non-free nvidia-cuda-toolkit g++-13 hipcc
-
-binds=("$tree")
-case $out/ in "$tree"/*) ;; *) binds+=("$out") ;; esac
-root_run "$root" "${binds[@]}" -- /bin/sh -c \
-  'nvcc --version | tail -2 | head -1; hipcc --version 2>/dev/null | head -2' > "$out/versions.txt" 2>&1 || true
-
-compile() {  # compile NAME LOG CMD...: CMD in the root, its output in LOG
-  local name=$1 log=$2
-  shift 2
-  echo "$prog: $name ($log)"
-  local start=$SECONDS
-  if ! root_run "$root" "${binds[@]}" -- HIP_PLATFORM=amd "$@" > "$log" 2>&1; then
-    tail -20 "$log" >&2
-    die "$name failed after $((SECONDS - start)) s (log: $log)"
-  fi
-  echo "$prog: $name took $((SECONDS - start)) s"
-}
+# shellcheck source=gpu_common.sh
+. "$here/scripts/gpu_common.sh"
 
 logs=()
 for kind in "${which[@]}"; do

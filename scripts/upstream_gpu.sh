@@ -38,38 +38,8 @@ die() { echo "$prog: $*" >&2; exit 1; }
 tree=$(cd "$1" && pwd -P)
 mkdir -p "$2"
 out=$(cd "$2" && pwd -P)
-cuda_arch=${LTAB_CUDA_ARCH:-sm_86}
-hip_arch=${LTAB_HIP_ARCH:-gfx1030}
-[[ $cuda_arch =~ ^sm_[0-9]+$ ]] || die "LTAB_CUDA_ARCH must be sm_NN, not '$cuda_arch'"
-[[ $hip_arch =~ ^gfx[0-9a-f]+$ ]] || die "LTAB_HIP_ARCH must be gfxNNNN, not '$hip_arch'"
-case ${LTAB_GPU:-cuda,hip} in
-  cuda) which=(cuda) ;;
-  hip) which=(hip) ;;
-  cuda,hip|hip,cuda) which=(cuda hip) ;;
-  *) die "LTAB_GPU must be cuda, hip or unset (both), not '$LTAB_GPU'" ;;
-esac
-
-cache=${LTAB_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/light-tree-ab}
-root=${LTAB_GPU_ROOT:-$cache/gpu-root}
-root_make "$root" trixie main,contrib,non-free nvidia-cuda-toolkit g++-13 hipcc
-
-binds=("$tree")
-case $out/ in "$tree"/*) ;; *) binds+=("$out") ;; esac
-versions=$out/versions.txt
-root_run "$root" "${binds[@]}" -- /bin/sh -c \
-  'nvcc --version | tail -2 | head -1; hipcc --version 2>/dev/null | head -2' > "$versions" 2>&1 || true
-
-compile() {  # compile NAME LOG CMD...: CMD in the root, its output in LOG
-  local name=$1 log=$2
-  shift 2
-  echo "$prog: $name ($(basename "$log"))"
-  local start=$SECONDS
-  if ! root_run "$root" "${binds[@]}" -- HIP_PLATFORM=amd "$@" > "$log" 2>&1; then
-    tail -20 "$log" >&2
-    die "$name failed after $((SECONDS - start)) s (log: $log)"
-  fi
-  echo "$prog: $name took $((SECONDS - start)) s"
-}
+# shellcheck source=gpu_common.sh
+. "$here/scripts/gpu_common.sh"
 
 # The sources' key: the git tree ids of src/kernel and src/util, if both are committed as they are.
 key=''
