@@ -52,13 +52,19 @@ def _on_change(scene: bpy.types.Scene, depsgraph: bpy.types.Depsgraph = None) ->
     refresh(context.scene, context.view_layer)
 
 
+def _scene_lines(context: bpy.types.Context) -> list:
+    """The stored findings, if they are the context's scene's (else none)."""
+    store = context.window_manager.light_tree_ab_findings
+    return list(store.lines) if store.scene == context.scene.name else []
+
+
 def draw_summary(layout: bpy.types.UILayout, context: bpy.types.Context) -> None:
     """One line at the panel's top where the scene has findings (listed by `draw`)."""
-    store = context.window_manager.light_tree_ab_findings
-    if store.scene != context.scene.name or not store.lines:
+    lines = _scene_lines(context)
+    if not lines:
         return
-    refused = sum(line.refused for line in store.lines)
-    n = len(store.lines)
+    refused = sum(line.refused for line in lines)
+    n = len(lines)
     # Short: the factory layout's Properties editor is narrow.
     text = (f"4.3.2 cannot render this ({refused} of {n} below)" if refused else
             f"4.3.2 renders {n} thing{'s' if n > 1 else ''} differently (below)")
@@ -67,10 +73,9 @@ def draw_summary(layout: bpy.types.UILayout, context: bpy.types.Context) -> None
 
 def draw(layout: bpy.types.UILayout, context: bpy.types.Context, limit: int = 6) -> None:
     """The findings of the context's scene, one box, refusals first."""
-    store = context.window_manager.light_tree_ab_findings
-    if store.scene != context.scene.name or not store.lines:
+    lines = sorted(_scene_lines(context), key=lambda line: not line.refused)
+    if not lines:
         return
-    lines = sorted(store.lines, key=lambda line: not line.refused)
     box = layout.box()
     box.label(text="Cycles 4.3.2 renders this scene differently:" if not lines[0].refused
               else "Cycles 4.3.2 cannot render this scene:", icon='ERROR')
