@@ -110,7 +110,8 @@ def test_a_tree_share_needs_the_oracle_and_lies_in_0_1(tmp_path, oracle, patched
     assert not (tmp_path / "a.exr").exists() and not (tmp_path / "b.exr").exists()
 
 
-def _points(path: Path, n: int) -> Path:
+def _points(path: Path, n: int, **first_light) -> Path:
+    """n point lights in a grid over a grey floor; `first_light`: extra sockets of the first."""
     doc = CyclesXML()
     with doc.transform([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -5], [0, 0, 0, 1]]):
         doc.element("camera", type="perspective", width=16, height=12)
@@ -121,7 +122,7 @@ def _points(path: Path, n: int) -> Path:
     with doc.state(shader="lamp"):
         for i in range(n):
             doc.light("point", light_tfm((i % 10 - 4.5, i // 10 - 4.5, 1.0)), strength=(1, 1, 1),
-                      size=0.05, use_camera=False)
+                      size=0.05, use_camera=False, **(first_light if i == 0 else {}))
     doc.write(path)
     return path
 

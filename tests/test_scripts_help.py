@@ -14,7 +14,7 @@ from conftest import REPO
 SCRIPTS = ["ab_render.py", "bench.py", "bench_exact.py", "bench_overhead.py",
            "check_default_code.py", "demo.py", "fidelity.py", "gen_cycles_nodes.py",
            "stress_upstream.py", "upstream_suite.py", "bench_selection.py", "bench_mixture.py",
-           "bench_light_order.py", "make_scenes.py", "blender_versions/rna_table.py",
+           "bench_light_order.py", "bench_ris.py", "make_scenes.py", "blender_versions/rna_table.py",
            "blender_versions/rna_dump.py", "scenes/version_scene.py",
            "real_blends/fetch_blends.py"]
 

@@ -22,10 +22,13 @@ def _emission_shader(doc: CyclesXML, name: str, color=(1.0, 1.0, 1.0), strength=
                [("e emission", "output surface")])
 
 
-def _room(doc: CyclesXML, width: int, height: int) -> None:
-    doc.element("integrator", max_bounce=2, max_diffuse_bounce=2, max_glossy_bounce=2,
-                max_transmission_bounce=2, max_volume_bounce=0, transparent_max_bounce=2,
-                use_adaptive_sampling=False, filter_glossy=0.0)
+def _room(doc: CyclesXML, width: int, height: int, bounces: int = 2,
+          wall: bool = True) -> None:
+    """A floor, a back wall (with `wall`) and three boxes, seen from the front; `bounces` for
+    every kind of bounce."""
+    doc.element("integrator", max_bounce=bounces, max_diffuse_bounce=bounces,
+                max_glossy_bounce=bounces, max_transmission_bounce=bounces, max_volume_bounce=0,
+                transparent_max_bounce=bounces, use_adaptive_sampling=False, filter_glossy=0.0)
     doc.element("film", filter_width=1.5)
     with doc.transform(camera_look_at((0.0, -7.0, 3.2), (0.0, 0.0, 0.8))):
         doc.element("camera", type="perspective", fov=math.radians(50.0), width=width,
@@ -38,8 +41,9 @@ def _room(doc: CyclesXML, width: int, height: int) -> None:
                [("g bsdf", "output surface")])
     with doc.state(shader="floor", interpolation="flat"):
         doc.mesh([(-6, -6, 0), (6, -6, 0), (6, 6, 0), (-6, 6, 0)], [(0, 1, 2, 3)])
-    with doc.state(shader="wall", interpolation="flat"):
-        doc.mesh([(-6, 3, 0), (6, 3, 0), (6, 3, 5), (-6, 3, 5)], [(0, 1, 2, 3)])
+    if wall:
+        with doc.state(shader="wall", interpolation="flat"):
+            doc.mesh([(-6, 3, 0), (6, 3, 0), (6, 3, 5), (-6, 3, 5)], [(0, 1, 2, 3)])
     for (x, y, sx, sy, sz, shader) in ((-2.2, 0.5, 0.7, 0.7, 1.4, "wall"),
                                        (0.0, 1.0, 0.9, 0.9, 0.9, "glossy"),
                                        (2.2, 0.2, 0.6, 0.6, 2.0, "floor")):
@@ -240,6 +244,39 @@ def sky_sun_lamps(doc: CyclesXML, width: int, height: int) -> None:
                   map_resolution=0)
 
 
+def _lamps_over_a_floor(doc: CyclesXML, width: int, height: int) -> None:
+    """The room without its wall, 3 bounces, and a handful of local lamps: a point light, a
+    spot and a 0.5 m area light, each lighting its own part of the floor."""
+    _room(doc, width, height, bounces=3, wall=False)
+    _emission_shader(doc, "lamp")
+    _lamp(doc, "point", light_tfm((-3.0, -1.5, 1.2)), (20.0, 16.0, 12.0), size=0.1)
+    _lamp(doc, "spot", light_tfm((1.0, -2.0, 3.0), (0.2, 0.3, -1.0)), (120.0, 120.0, 150.0),
+          size=0.1, spot_angle=math.radians(35.0), spot_smooth=0.3)
+    _lamp(doc, "area", light_tfm((3.5, -1.0, 1.5), (0.0, 0.0, -1.0)), (15.0, 15.0, 15.0),
+          size=0.5)
+    _lamp(doc, "point", light_tfm((0.5, -0.8, 0.3)), (3.0, 3.0, 4.0), size=0.05)
+
+
+def weak_sun_grey(doc: CyclesXML, width: int, height: int) -> None:
+    """Local lamps over a floor under a weak sun and a constant grey world (3 bounces). A
+    constant world is no light of the tree (only BSDF samples find it), so the tree chooses
+    between the sun, whose bound is the same everywhere, and the lamps by their bounds."""
+    _lamps_over_a_floor(doc, width, height)
+    _lamp(doc, "distant", light_tfm((0, 0, 0), (-0.4, 0.5, -0.6)), (0.4, 0.38, 0.35),
+          angle=math.radians(2.0))
+    doc.background([("background", "bg", {"color": (0.5, 0.5, 0.5), "strength": 0.3})],
+                   [("bg background", "output surface")])
+    with doc.state(shader="default_background"):
+        doc.light("background", [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], use_mis=True,
+                  map_resolution=0)
+
+
+def dusk_lamps(doc: CyclesXML, width: int, height: int) -> None:
+    """The same lamps over a floor at dusk: a dim sky, no sun (3 bounces)."""
+    _lamps_over_a_floor(doc, width, height)
+    _sky_world(doc, strength=0.15)
+
+
 # name -> (builder, light kinds present)
 SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] = {
     "figure1": (figure1, frozenset({"point", "spot", "area", "sun", "mesh", "background"})),
@@ -255,6 +292,11 @@ SCENES: dict[str, tuple[Callable[[CyclesXML, int, int], None], frozenset[str]]] 
                                               "unnormalized"})),
     "sky_sun_lamps": (sky_sun_lamps, frozenset({"point", "point_cluster", "spot", "background",
                                                 "sky_sun"})),
+    # A constant world is no tree emitter (Cycles drops its light): no "background" kind.
+    "weak_sun_grey": (weak_sun_grey, frozenset({"point", "point_cluster", "spot", "area",
+                                                "sun"})),
+    "dusk_lamps": (dusk_lamps, frozenset({"point", "point_cluster", "spot", "area",
+                                          "background"})),
 }
 
 
