@@ -61,9 +61,10 @@ def parse_candidates(text: str) -> list[int]:
 def gap_closed(rel_tree: float, rel_m: float, rel_oracle: float) -> float:
     """The fraction of the tree-to-oracle gap in relMSE at equal samples that M closes: 1 at the
     oracle's error, 0 at the tree's, negative where M is worse than the tree; NaN where the
-    oracle is not better than the tree (no gap to close)."""
+    oracle is not better than the tree by at least 2 % of its error (no gap to close: a scene
+    of one emitter, where both pick it always)."""
     gap = rel_tree - rel_oracle
-    return (rel_tree - rel_m) / gap if gap > 0 else math.nan
+    return (rel_tree - rel_m) / gap if gap > 0.02 * rel_tree else math.nan
 
 
 def plot_curves(path: Path, curves: list[dict], candidates: list[int]) -> None:
